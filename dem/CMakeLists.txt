@@ -1,0 +1,55 @@
+# clamdem: the bonded-particle DEM engine of clamfoam (plain C++17, no OpenFOAM).
+cmake_minimum_required(VERSION 3.18)
+project(clamdem VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+
+set(CLAMDEM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow
+)
+
+# --- the library: every .cpp under src/ ------------------------------------
+file(GLOB_RECURSE CLAMDEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(clamdem SHARED ${CLAMDEM_SOURCES})
+target_include_directories(clamdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(clamdem PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
+target_compile_options(clamdem PRIVATE ${CLAMDEM_WARNINGS})
+# Bit-reproducible physics: no fused multiply-add contraction differences
+# between code paths, no fast-math.
+target_compile_options(clamdem PUBLIC -ffp-contract=off)
+
+# --- the command-line tool -------------------------------------------------
+file(GLOB CLAMDEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/clamdem/*.cpp)
+add_executable(clamdem_exe ${CLAMDEM_APP_SOURCES})
+set_target_properties(clamdem_exe PROPERTIES OUTPUT_NAME clamdem)
+target_link_libraries(clamdem_exe PRIVATE clamdem)
+target_compile_options(clamdem_exe PRIVATE ${CLAMDEM_WARNINGS})
+
+# --- tests -----------------------------------------------------------------
+option(CLAMDEM_TESTS "Build the Catch2 unit tests" ON)
+if(CLAMDEM_TESTS)
+    find_package(Catch2 2 REQUIRED)
+    include(CTest)
+    include(Catch)
+    file(GLOB_RECURSE CLAMDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+    add_executable(clamdem_tests ${CLAMDEM_TEST_SOURCES})
+    target_link_libraries(clamdem_tests PRIVATE clamdem Catch2::Catch2)
+    target_compile_options(clamdem_tests PRIVATE ${CLAMDEM_WARNINGS})
+    target_compile_definitions(clamdem_tests PRIVATE
+        CLAMDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
+        CLAMDEM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/reference")
+    # One CTest entry per Catch2 test case, so a failure names its test.
+    catch_discover_tests(clamdem_tests TEST_PREFIX "dem." WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

@@ -1,0 +1,39 @@
+// clamdem: the command-line tool of the clamfoam DEM engine.
+#include "commands.hpp"
+
+#include "dem/core/types.hpp"
+
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+namespace {
+void usage(std::ostream& o)
+{
+    o << "usage: clamdem <command> [args]\n"
+         "commands:\n"
+         "  run CASE.yaml     run a DEM case (results next to it, see --help)\n"
+         "  bench [--quick]   the standard throughput benchmark (prints figures)\n";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
+        usage(argc < 2 ? std::cerr : std::cout);
+        return argc < 2 ? 2 : 0;
+    }
+    try {
+        if (!std::strcmp(argv[1], "run")) return clamdem::cmd_run(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "bench")) return clamdem::cmd_bench(argc - 1, argv + 1);
+    } catch (const dem::InputError& e) {
+        std::cerr << "clamdem: input error: " << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "clamdem: error: " << e.what() << "\n";
+        return 1;
+    }
+    std::cerr << "clamdem: unknown command '" << argv[1] << "'\n";
+    usage(std::cerr);
+    return 2;
+}

@@ -1,0 +1,243 @@
+// clamdem run CASE.yaml: runs a DEM case and writes, under the case's
+// output directory: resolved.yaml, series.csv (energies, wall forces,
+// broken bonds), particles_*.vtp + particles.pvd and bonds_*.vtp +
+// bonds.pvd (ParaView), breaks.csv, summary.json, and checkpoints.
+#include "commands.hpp"
+
+#include "dem/io/atomic_file.hpp"
+#include "dem/io/config.hpp"
+#include "dem/io/csv.hpp"
+#include "dem/io/json.hpp"
+#include "dem/io/vtk.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <omp.h>
+
+namespace clamdem {
+
+namespace {
+
+using namespace dem;
+
+void write_vtk(const Simulation& s, const std::filesystem::path& dir, int frame, io::PvdSeries& pp,
+               io::PvdSeries& pb)
+{
+    const ParticleStore& p = s.particles;
+    char name[64];
+    {
+        io::VtpData d;
+        d.time = s.time();
+        d.points = p.x;
+        std::vector<std::int64_t> id(p.id.begin(), p.id.end());
+        d.point_data.push_back(io::VtkArray::int64("id", 1, id));
+        d.point_data.push_back(io::VtkArray::int32("material", 1, std::vector<std::int32_t>(p.material.begin(), p.material.end())));
+        d.point_data.push_back(io::VtkArray::int32("region", 1, std::vector<std::int32_t>(p.region.begin(), p.region.end())));
+        d.point_data.push_back(io::VtkArray::float64("radius", 1, p.radius));
+        d.point_data.push_back(io::VtkArray::vectors("velocity", p.v));
+        d.point_data.push_back(io::VtkArray::vectors("angular_velocity", p.omega));
+        d.point_data.push_back(io::VtkArray::vectors("force", p.f));
+        d.point_data.push_back(io::VtkArray::int32("broken_bonds", 1, std::vector<std::int32_t>(p.broken_bonds.begin(), p.broken_bonds.end())));
+        std::snprintf(name, sizeof name, "particles_%06d.vtp", frame);
+        io::write_vtp(dir / "vtk" / name, d);
+        pp.add(s.time(), std::filesystem::path("vtk") / name);
+    }
+    {
+        io::VtpData d;
+        d.time = s.time();
+        d.points = p.x;
+        d.point_vertices = false;
+        std::vector<std::uint8_t> broken;
+        std::vector<double> util;
+        std::vector<std::int32_t> type;
+        for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+            d.lines.push_back({static_cast<std::int64_t>(s.bonds.a[k]), static_cast<std::int64_t>(s.bonds.b[k])});
+            broken.push_back(s.bonds.broken[k] ? 1 : 0);
+            util.push_back(s.bonds.utilisation[k]);
+            type.push_back(s.bonds.type[k]);
+        }
+        d.cell_data.push_back(io::VtkArray::uint8("broken", 1, broken));
+        d.cell_data.push_back(io::VtkArray::float64("utilisation", 1, util));
+        d.cell_data.push_back(io::VtkArray::int32("bond_type", 1, type));
+        std::snprintf(name, sizeof name, "bonds_%06d.vtp", frame);
+        io::write_vtp(dir / "vtk" / name, d);
+        pb.add(s.time(), std::filesystem::path("vtk") / name);
+    }
+}
+
+std::string hms(double s)
+{
+    char b[32];
+    const long t = static_cast<long>(s + 0.5);
+    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+    return b;
+}
+
+}  // namespace
+
+int cmd_run(int argc, char** argv)
+{
+    if (argc < 2 || !std::strcmp(argv[1], "--help")) {
+        std::cerr << "usage: clamdem run CASE.yaml [--restart CHECKPOINT] [--end T] [--output DIR]\n"
+                     "Runs the case; results go to its output.directory (default: results/ beside it).\n"
+                     "  --restart FILE  continue from a checkpoint (e.g. results/checkpoint.bin)\n"
+                     "  --end T         stop at time T [s] instead of time.end (quick runs)\n"
+                     "  --output DIR    write the results to DIR instead of output.directory\n"
+                     "Keys of the case file: see dem/include/dem/io/config.hpp or dem/README.md.\n";
+        return argc < 2 ? 2 : 0;
+    }
+    const std::filesystem::path case_file = argv[1];
+    std::filesystem::path restart, output;
+    double end_override = 0;
+    for (int a = 2; a < argc; ++a) {
+        if (!std::strcmp(argv[a], "--restart") && a + 1 < argc) restart = argv[++a];
+        else if (!std::strcmp(argv[a], "--output") && a + 1 < argc) output = argv[++a];
+        else if (!std::strcmp(argv[a], "--end") && a + 1 < argc) {
+            char* endp = nullptr;
+            end_override = std::strtod(argv[++a], &endp);
+            if (*endp || !(end_override > 0)) {
+                std::cerr << "clamdem run: --end needs a positive time in s, got '" << argv[a] << "'\n";
+                return 2;
+            }
+        } else {
+            std::cerr << "clamdem run: unknown option '" << argv[a] << "'\n";
+            return 2;
+        }
+    }
+    Simulation sim;
+    io::RunSettings rs = io::load_case(case_file, sim);
+    if (end_override > 0) rs.end_time = end_override;
+    if (!output.empty()) rs.output_dir = output;
+    if (rs.threads > 0) omp_set_num_threads(rs.threads);
+    const auto wall0 = std::chrono::steady_clock::now();
+    sim.initialise();
+    if (!restart.empty()) sim.read_checkpoint(restart);
+    const auto dir = rs.output_dir;
+    std::filesystem::create_directories(dir / "vtk");
+    io::write_file_atomic(dir / "resolved.yaml", rs.resolved_yaml);
+    const TimeStepReport tr = sim.time_step_report();
+    std::cout << "clamdem run: " << sim.particles.size() << " particles, " << sim.bonds.size() << " bonds, dt = "
+              << sim.settings.time_step << " s (allowed " << tr.allowed << " s, " << tr.limiting << ")\n";
+
+    std::vector<std::string> cols{"time_s", "kinetic_J", "rotational_J", "bond_elastic_J", "contact_elastic_J",
+                                  "gravity_potential_J", "work_in_J", "dissipated_J", "broken_bonds", "contacts"};
+    const auto walls = sim.wall_names();
+    for (const auto& w : walls)
+        for (const char* c : {"_Fx_N", "_Fy_N", "_Fz_N", "_Tx_Nm", "_Ty_Nm", "_Tz_Nm"}) cols.push_back(w + c);
+    io::CsvSeries series(dir / "series.csv", cols, !restart.empty());
+    io::PvdSeries pvd_p(dir / "particles.pvd", !restart.empty()), pvd_b(dir / "bonds.pvd", !restart.empty());
+    if (!restart.empty()) {
+        pvd_p.drop_after(sim.time());
+        pvd_b.drop_after(sim.time());
+    }
+    std::vector<double> row(cols.size());
+    double peak_wall = 0, peak_time = 0;
+    auto sample = [&] {
+        const Energies e = sim.energies();
+        std::size_t c = 0;
+        row[c++] = sim.time();
+        row[c++] = e.kinetic_translational;
+        row[c++] = e.kinetic_rotational;
+        row[c++] = e.bond_elastic;
+        row[c++] = e.contact_elastic;
+        row[c++] = e.gravity_potential;
+        row[c++] = e.work_in;
+        row[c++] = e.dissipated;
+        row[c++] = static_cast<double>(sim.break_events().size());
+        row[c++] = static_cast<double>(sim.contacts_in_touch());
+        for (const auto& L : sim.wall_loads()) {
+            for (int k = 0; k < 3; ++k) row[c++] = L.force[k];
+            for (int k = 0; k < 3; ++k) row[c++] = L.torque[k];
+        }
+        series.row(row);
+    };
+    const long total = static_cast<long>(std::ceil((rs.end_time - sim.time()) / sim.settings.time_step - 1e-9));
+    const long every_vtk = std::max(1L, std::lround(rs.vtk_interval / sim.settings.time_step));
+    const long every_csv = std::max(1L, std::lround(rs.csv_interval / sim.settings.time_step));
+    const long every_chk = rs.checkpoint_interval > 0 ? std::max(1L, std::lround(rs.checkpoint_interval / sim.settings.time_step)) : 0;
+    int frame = static_cast<int>(pvd_p.entries().size());
+    if (restart.empty()) {
+        sample();
+        write_vtk(sim, dir, frame++, pvd_p, pvd_b);
+    }
+    const auto loop0 = std::chrono::steady_clock::now();
+    auto last_print = loop0;
+    for (long k = 1; k <= total; ++k) {
+        sim.step();
+        for (const auto& L : sim.wall_loads())
+            if (L.force.norm() > peak_wall) {
+                peak_wall = L.force.norm();
+                peak_time = sim.time();
+            }
+        const long s = sim.step_index();
+        if (s % every_csv == 0) {
+            sim.check_finite();
+            sample();
+        }
+        if (s % every_vtk == 0 || k == total) write_vtk(sim, dir, frame++, pvd_p, pvd_b);
+        if (every_chk && s % every_chk == 0) {
+            series.flush();
+            sim.write_checkpoint(dir / "checkpoint.bin");
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last_print).count() > 2.0 || k == total) {
+            last_print = now;
+            const double el = std::chrono::duration<double>(now - loop0).count();
+            std::printf("  t = %.4e s  step %ld/%ld (%.0f%%)  elapsed %s  remaining %s  broken bonds %zu\n",
+                        sim.time(), k, total, 100.0 * k / total, hms(el).c_str(),
+                        hms(el / k * (total - k)).c_str(), sim.break_events().size());
+            std::fflush(stdout);
+        }
+    }
+    sim.check_finite();
+    series.flush();
+    sim.write_checkpoint(dir / "checkpoint.bin");
+    {
+        io::AtomicOfstream b(dir / "breaks.csv");
+        b << "time_s,id_a,id_b,x_m,y_m,z_m,mode,bond_type,region,sigma_Pa,tau_Pa\n";
+        b.precision(17);
+        for (const auto& e : sim.break_events())
+            b << e.time << ',' << e.id_a << ',' << e.id_b << ',' << e.position.x() << ',' << e.position.y() << ','
+              << e.position.z() << ',' << (e.mode == BreakMode::tension ? "tension" : "shear") << ','
+              << sim.bond_types[e.bond_type].name << ',' << e.region << ',' << e.sigma << ',' << e.tau << '\n';
+        b.commit();
+    }
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const Energies e = sim.energies();
+    io::Json j = io::Json::object();
+    j["case"] = std::filesystem::absolute(case_file).string();
+    j["time_s"] = sim.time();
+    j["steps"] = sim.step_index();
+    j["time_step_s"] = sim.settings.time_step;
+    j["time_step_allowed_s"] = tr.allowed;
+    j["time_step_limited_by"] = tr.limiting;
+    j["particles"] = static_cast<std::int64_t>(sim.particles.size());
+    j["bonds"] = static_cast<std::int64_t>(sim.bonds.size());
+    j["bonds_intact"] = static_cast<std::int64_t>(sim.intact_bonds());
+    io::Json bt = io::Json::object();
+    const auto by_type = sim.broken_by_type();
+    for (std::size_t k = 0; k < by_type.size(); ++k) bt[sim.bond_types[k].name] = static_cast<std::int64_t>(by_type[k]);
+    j["broken_bonds_by_type"] = bt;
+    j["peak_wall_force_N"] = peak_wall;
+    j["peak_wall_force_time_s"] = peak_time;
+    io::Json en = io::Json::object();
+    en["kinetic_J"] = e.kinetic_translational;
+    en["rotational_J"] = e.kinetic_rotational;
+    en["bond_elastic_J"] = e.bond_elastic;
+    en["dissipated_J"] = e.dissipated;
+    j["energies_final"] = en;
+    j["wall_clock_s"] = wall_s;
+    j["threads"] = omp_get_max_threads();
+    io::write_json(dir / "summary.json", j);
+    std::cout << "clamdem run: done in " << hms(wall_s) << "; peak wall force " << peak_wall << " N, "
+              << sim.break_events().size() << " bonds broken\n"
+              << "results: " << std::filesystem::absolute(dir).string() << "\n"
+              << "  summary.json, series.csv, breaks.csv, particles.pvd + bonds.pvd (open in ParaView)\n";
+    return 0;
+}
+
+}  // namespace clamdem

@@ -1,0 +1,60 @@
+#pragma once
+/// \file bonds.hpp
+/// Bond types (parameters per material pair) and the structure-of-arrays
+/// bond store with each bond's history (the parallel-bond state).
+#include "dem/core/types.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dem {
+
+/// Parameters of one bond type (e.g. shell-shell). See parallel_bond.hpp.
+struct BondType {
+    std::string name;             ///< "shell-shell" etc.
+    int material_a = -1, material_b = -1;
+    double normal_stiffness = 0;  ///< S_n, N/m^3 (stiffness per unit area)
+    double shear_stiffness = 0;   ///< S_t, N/m^3
+    double normal_strength = 0;   ///< sigma_c, Pa
+    double shear_strength = 0;    ///< tau_c, Pa
+    double radius_factor = 1.0;   ///< lambda: R_B = lambda min(r_i, r_j)
+    double damping_ratio = 0.0;   ///< bond dashpot ratio zeta (0: off)
+};
+
+/// Why a bond broke.
+enum class BreakMode : std::uint8_t { tension = 0, shear = 1 };
+
+struct BreakEvent {
+    double time = 0;
+    Id id_a = 0, id_b = 0;
+    Vec3 position;     ///< bond centre at breakage, m
+    BreakMode mode = BreakMode::tension;
+    int bond_type = 0;
+    int region = -1;   ///< region tag of particle a (or b if a has none)
+    double sigma = 0, tau = 0;  ///< stresses at breakage, Pa
+};
+
+struct BondStore {
+    // Topology: a holds the lower global id; indices follow storage order.
+    std::vector<Index> a, b;
+    std::vector<int> type;
+    std::vector<std::uint8_t> broken;
+    // Geometry fixed at creation.
+    std::vector<double> radius;    ///< R_B, m
+    std::vector<double> length0;   ///< centre distance at creation, m
+    // History (the bond's state), in the current bond frame.
+    std::vector<double> Fn;        ///< normal force, N, tension positive
+    std::vector<Vec3> Fs;          ///< shear force on b, N
+    std::vector<double> Mt;        ///< twisting moment on b about n, N m
+    std::vector<Vec3> Mb;          ///< bending moment on b, N m
+    std::vector<Vec3> n_prev;      ///< unit normal a->b of the last update
+    std::vector<double> utilisation;  ///< max(sigma/sigma_c, tau/tau_c) of the last update
+    // Per-step outputs.
+    std::vector<Vec3> force_b, torque_a, torque_b;
+
+    std::size_t size() const { return a.size(); }
+    void add(Index ia, Index ib, int t, double rb, const Vec3& xa, const Vec3& xb);
+    void clear();
+};
+
+}  // namespace dem

@@ -1,0 +1,50 @@
+#pragma once
+/// \file config.hpp
+/// YAML case file -> a ready Simulation plus run settings, in one place.
+///
+/// Every key is checked: an unknown key, a missing required key or a value
+/// outside its range is an InputError that names the file, the line and the
+/// key path, and lists the valid keys. Physical parameters have no silent
+/// defaults; numerical ones do, and the resolved file (input plus applied
+/// defaults) is written next to the results. Units are SI throughout.
+///
+/// Case file (keys; [req] = required):
+///   materials: {NAME: {density [req] kg/m^3, shear_modulus [req] Pa, poisson_ratio [req]}}
+///   interactions: [{pair: [A, B] [req], restitution [req], static_friction [req],
+///                   rolling_friction [req]}]   # Table 2's "dynamic friction" is rolling friction
+///   contact: {law: hertz_mindlin, damping: exact|edem, rolling: none|constant_directional_torque|epsd_type_c,
+///             rolling_coeffs: {damping_ratio: 0.3}}
+///   bonds: {formation_time: 0 s, tension: signed|absolute,
+///           types: [{pair: [A, B], normal_stiffness N/m^3, shear_stiffness N/m^3,
+///                    normal_strength Pa, shear_strength Pa, radius_factor 1, damping_ratio 0}]}
+///   particles:
+///     contact_radius_factor: 1.1
+///     file: particles.csv            # columns id,material,x,y,z,radius[,contact_radius][,vx,vy,vz][,region][,fixed]
+///     blocks: [{material, radius, spacing, origin: [x,y,z], counts: [nx,ny,nz], velocity: [..], region: -1}]
+///   walls: [{name, type: plane, material, point: [..], normal: [..], velocity: [0,0,0]}
+///           {name, type: stl, material, file, scale: 1, translate: [..], velocity: [..], angular_velocity: [..]}]
+///   gravity: [0, 0, -9.81]
+///   time: {step [req] s, end [req] s, safety_factor: 0.5, allow_unsafe: false}
+///   neighbour: {skin: 0 (-> 0.1 r_max) m}
+///   output: {directory: results, vtk_interval: 0 (-> end/50) s, csv_interval: 0 (-> end/1000) s,
+///            checkpoint_interval: 0 (off) s}
+///   threads: 0 (OpenMP default)
+#include "dem/sim/simulation.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace dem::io {
+
+struct RunSettings {
+    double end_time = 0;
+    std::filesystem::path output_dir;
+    double vtk_interval = 0, csv_interval = 0, checkpoint_interval = 0;
+    int threads = 0;
+    std::string resolved_yaml;  ///< the input with the applied defaults
+};
+
+/// Reads a case file into `sim` (not yet initialised) and returns the run settings.
+RunSettings load_case(const std::filesystem::path& file, Simulation& sim);
+
+}  // namespace dem::io

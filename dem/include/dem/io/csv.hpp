@@ -1,0 +1,89 @@
+#pragma once
+// Time-series CSV output (one row per sampled step) and a small reader for
+// such files and for reference data.
+
+#include <cstddef>
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dem::io {
+
+/// Appends rows of doubles to a CSV file whose header line names the columns
+/// with their units (e.g. `time_s,kinetic_energy_J`). Rows are buffered and
+/// written with one write() per flush, so a crash loses at most the buffer.
+/// The file is opened once, in append mode.
+///
+/// Restart: with `append = true` and an existing file whose header matches,
+/// rows continue after the existing ones (a torn last line left by a crash is
+/// cut off first). A different header is an error, because mixing column
+/// layouts in one file silently corrupts it. With `append = false` the file
+/// is truncated and the header written anew.
+class CsvSeries {
+public:
+    /// Default buffer size before an automatic flush.
+    static constexpr std::size_t default_buffer_bytes = 1 << 16;
+
+    /// Opens (creating parents) and writes the header unless continuing.
+    /// Column names must be non-empty and free of ',', '"', '#' and line breaks.
+    CsvSeries(std::filesystem::path path, std::vector<std::string> columns, bool append = false,
+              std::size_t buffer_bytes = default_buffer_bytes);
+    /// Flushes; errors at this point are swallowed (call flush() to see them).
+    ~CsvSeries();
+    CsvSeries(const CsvSeries&) = delete;
+    CsvSeries& operator=(const CsvSeries&) = delete;
+    CsvSeries(CsvSeries&& other) noexcept;
+    CsvSeries& operator=(CsvSeries&&) = delete;
+
+    /// Appends one row of columns().size() values, 17 significant digits each.
+    /// NaN and Inf are written as nan/inf/-inf, which numpy and pandas read.
+    void row(const double* values);
+    /// As above; throws IoError if the count differs from the column count.
+    void row(std::initializer_list<double> values);
+    void row(const std::vector<double>& values);
+
+    /// Writes the buffer to the file (not fsync'ed: a crash of this process
+    /// then loses nothing, only a crash of the machine might). Throws IoError.
+    void flush();
+
+    const std::vector<std::string>& columns() const { return columns_; }
+    const std::filesystem::path& path() const { return path_; }
+    /// True if the constructor continued an existing file.
+    bool continued() const { return continued_; }
+
+private:
+    void append_row(const double* values, std::size_t n);
+
+    std::filesystem::path path_;
+    std::vector<std::string> columns_;
+    std::string buffer_;
+    std::size_t buffer_bytes_;
+    int fd_ = -1;
+    bool continued_ = false;
+};
+
+/// Reads a CSV file into rows of fields; the first row is the header and
+/// every later row must have as many fields (else IoError naming file and
+/// line). Lines whose first non-blank character is '#', and blank lines, are
+/// skipped. Unquoted fields are trimmed of spaces and tabs; double-quoted
+/// fields may hold commas and "" for a quote, but not line breaks.
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path);
+
+/// A CSV file with a header and numeric rows.
+struct CsvTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<double>> rows;
+
+    /// Index of a column; throws IoError listing the valid names if absent.
+    std::size_t column_index(std::string_view name) const;
+    /// All values of one column, in row order.
+    std::vector<double> column(std::string_view name) const;
+};
+
+/// read_csv plus number parsing (accepting nan/inf); a field that is not a
+/// number gives an IoError naming the file, line and column.
+CsvTable read_csv_numeric(const std::filesystem::path& path);
+
+} // namespace dem::io

@@ -1,0 +1,175 @@
+#pragma once
+/// \file simulation.hpp
+/// The DEM system and its time integration.
+///
+/// Integration is velocity Verlet for translation and rotation (spheres:
+/// isotropic inertia, so omega is integrated directly; the orientation
+/// quaternion follows by the exact rotation of |omega| dt):
+///   v(t+dt/2) = v(t) + dt/2 F(t)/m,        w(t+dt/2) = w(t) + dt/2 T(t)/I
+///   x(t+dt)   = x(t) + dt v(t+dt/2),       q(t+dt) = exp(dt w/2) q(t)
+///   F(t+dt), T(t+dt) from x(t+dt), v(t+dt/2), w(t+dt/2)
+///   v(t+dt)   = v(t+dt/2) + dt/2 F(t+dt)/m, w likewise.
+/// The scheme is time-reversible and symplectic for conservative forces;
+/// velocity-dependent forces (damping, friction) use the half-step
+/// velocities. Fixed particles keep their velocity (zero by default).
+///
+/// Forces on a particle are gathered from per-pair results in the order of
+/// the partner's global id (contacts, then bonds), then walls, gravity and
+/// the external (fluid) load. Each pair and bond is computed independently,
+/// so the results are bit-identical for any OpenMP thread count and any
+/// storage order of the particles.
+///
+/// Time-step guard (time_step_report()): the Rayleigh step
+///   dt_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766)   (smallest r per material),
+/// the translational bond limit dt_b = 2 sqrt(m_i / sum_k max(S_n, S_t) A_k)
+/// and the rotational one dt_r = 2 sqrt(I_i / sum_k (max(S_n I_k, S_t J_k)
+/// + max(S_n, S_t) A_k l_k^2)) (l_k: lever arm), with the stiffnesses summed
+/// over each particle's intact bonds. A dt above safety * min(...) is
+/// refused with an InputError that names the limit and what sets it, unless
+/// allow_unsafe_time_step is set (then it warns on stderr).
+#include "dem/bond/bonds.hpp"
+#include "dem/bond/parallel_bond.hpp"
+#include "dem/contact/rolling.hpp"
+#include "dem/core/materials.hpp"
+#include "dem/core/particles.hpp"
+#include "dem/neighbour/cell_list.hpp"
+#include "dem/walls/walls.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dem {
+
+struct SimulationSettings {
+    Vec3 gravity{0, 0, -9.81};       ///< m/s^2
+    double time_step = 0;            ///< s
+    double safety_factor = 0.5;      ///< fraction of the critical step allowed
+    bool allow_unsafe_time_step = false;
+    double skin = 0;                 ///< Verlet skin, m (0: 0.1 of the largest radius)
+    bool edem_damping = false;       ///< EDEM's restitution formula instead of the exact one
+    std::string rolling_law = "none";
+    std::vector<std::pair<std::string, double>> rolling_coeffs;
+    ParallelBondOptions bond_options;
+    bool form_bonds = false;         ///< create bonds at bond_formation_time
+    double bond_formation_time = 0;  ///< s
+};
+
+struct TimeStepLimit {
+    double value = 0;      ///< s (infinity when nothing sets it)
+    std::string set_by;    ///< material or bond type, with the particle id
+};
+
+struct TimeStepReport {
+    TimeStepLimit rayleigh, bond_translational, bond_rotational;
+    double safety_factor = 0;
+    double allowed = 0;    ///< safety * min of the three
+    std::string limiting;  ///< which of the three sets `allowed`
+};
+
+struct Energies {
+    double kinetic_translational = 0, kinetic_rotational = 0;
+    double bond_elastic = 0, contact_elastic = 0;
+    double gravity_potential = 0;  ///< -sum m g.x
+    double work_in = 0;            ///< cumulative work of walls and external loads
+    double dissipated = 0;         ///< work_in + initial - current mechanical energy
+    double mechanical() const
+    {
+        return kinetic_translational + kinetic_rotational + bond_elastic + contact_elastic + gravity_potential;
+    }
+};
+
+class Simulation {
+public:
+    MaterialTable materials;
+    ParticleStore particles;
+    std::vector<BondType> bond_types;
+    BondStore bonds;
+    std::vector<PlaneWall> planes;
+    std::vector<MeshWall> meshes;
+    SimulationSettings settings;
+
+    /// Validates the input, derives masses and pair constants, checks the
+    /// time step, builds the neighbour lists and evaluates the first forces.
+    void initialise();
+    /// Advances one step dt (forming bonds when their time has come).
+    void step();
+    /// Creates bonds between all pairs within their contact radii whose
+    /// materials have a bond type; returns how many. Re-checks the time step.
+    std::size_t create_bonds();
+
+    double time() const { return time_; }
+    long step_index() const { return step_; }
+    TimeStepReport time_step_report() const;
+    Energies energies() const;
+    /// Loads on the walls in the last step: planes first, then meshes.
+    const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
+    std::vector<std::string> wall_names() const;
+    const std::vector<BreakEvent>& break_events() const { return events_; }
+    std::size_t intact_bonds() const;
+    /// Broken bonds per bond type.
+    std::vector<std::size_t> broken_by_type() const;
+    /// Pairs currently in physical contact.
+    std::size_t contacts_in_touch() const;
+    /// Bond type index for a material pair, -1 when the pair does not bond.
+    int bond_type_of(int mat_a, int mat_b) const;
+
+    /// Writes the full state (atomic); read_checkpoint() then continues to
+    /// the same state, bit for bit, as an uninterrupted run.
+    void write_checkpoint(const std::filesystem::path& file) const;
+    /// Replaces the dynamic state by a checkpoint's; the configuration
+    /// (materials, bond types, walls, settings) must be the same.
+    void read_checkpoint(const std::filesystem::path& file);
+
+    /// Throws StateError naming the first particle with a non-finite state.
+    void check_finite() const;
+
+private:
+    void compute_forces();
+    void rebuild_lists();
+    void index_bonds();  // sort bonds by id pair, build the gather lists
+    void record_breaks();
+    double mechanical_energy() const;
+    void check_time_step() const;
+
+    double time_ = 0;
+    long step_ = 0;
+    bool initialised_ = false;
+    bool bonds_formed_ = false;
+    std::unique_ptr<RollingLaw> rolling_;
+
+    // Neighbour search and the contact pairs (ordered by global id pair).
+    CellList cells_;
+    VerletTracker tracker_;
+    std::vector<double> search_radius_;
+    std::vector<Pair> pairs_;
+    std::vector<Vec3> pair_xi_, pair_mr_;       // tangential and rolling history
+    std::vector<Vec3> pair_f_, pair_ti_, pair_tj_;
+    std::vector<double> pair_energy_;
+    std::vector<int> pgather_off_, pgather_;    // CSR per particle: 2*k + side
+    std::vector<int> bgather_off_, bgather_;
+    // Plane contacts: history per particle and plane.
+    std::vector<Vec3> plane_xi_, plane_mr_;
+    // Mesh contacts: candidates (particle, triangle) per mesh, CSR by particle.
+    struct MeshCandidates {
+        std::vector<Index> particle;
+        std::vector<int> tri;
+        std::vector<Vec3> xi, mr;
+        std::vector<int> off;  // per particle
+    };
+    std::vector<MeshCandidates> mesh_cand_;
+    std::vector<double> mesh_moved_;  // max vertex travel since the last rebuild
+    double mesh_time_at_build_ = 0;
+    // Per-particle wall loads of the last step (N x walls) and their sums.
+    std::vector<Vec3> pw_force_, pw_torque_;
+    std::vector<WallLoad> wall_loads_;
+    std::vector<double> wall_energy_;  // per particle elastic energy in wall contacts
+    std::vector<BreakEvent> events_;
+    double work_in_ = 0;
+    double mech0_ = 0;
+    std::vector<Index> scratch_;
+};
+
+}  // namespace dem

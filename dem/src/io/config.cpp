@@ -1,0 +1,328 @@
+#include "dem/io/config.hpp"
+
+#include "dem/io/csv.hpp"
+#include "dem/io/stl.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace dem::io {
+
+namespace {
+
+// A YAML node with its key path, for messages "file:line: path: ...".
+struct Ctx {
+    std::string file;
+    mutable YAML::Node node;  // handles share the document: defaults are recorded in it
+    std::string path;
+
+    std::string where() const
+    {
+        const auto m = node.Mark();
+        return file + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : "") + ": " + (path.empty() ? "(top)" : path);
+    }
+    [[noreturn]] void fail(const std::string& msg) const { throw InputError(where() + ": " + msg); }
+
+    Ctx child(const std::string& key) const { return Ctx{file, node[key], path.empty() ? key : path + "." + key}; }
+    Ctx item(std::size_t i) const { return Ctx{file, node[i], path + "[" + std::to_string(i) + "]"}; }
+    bool has(const std::string& key) const { return node.IsMap() && node[key].IsDefined() && !node[key].IsNull(); }
+
+    void keys(std::initializer_list<const char*> valid) const
+    {
+        if (!node.IsMap()) fail("expected a mapping of keys");
+        std::set<std::string> ok(valid.begin(), valid.end());
+        for (const auto& kv : node) {
+            const std::string k = kv.first.as<std::string>();
+            if (!ok.count(k)) {
+                std::string list;
+                for (const auto* v : valid) list += (list.empty() ? "" : ", ") + std::string(v);
+                Ctx{file, kv.first, path.empty() ? k : path + "." + k}.fail("unknown key '" + k + "'; valid keys: " + list);
+            }
+        }
+    }
+    double num(double lo = -std::numeric_limits<double>::infinity(), double hi = std::numeric_limits<double>::infinity(),
+               bool lo_open = false) const
+    {
+        double v;
+        try {
+            v = node.as<double>();
+        } catch (const YAML::Exception&) {
+            fail("expected a number");
+        }
+        if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo)) {
+            std::ostringstream r;
+            r << "value " << v << " is outside the accepted range " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+            fail(r.str());
+        }
+        return v;
+    }
+    std::string str() const
+    {
+        try {
+            return node.as<std::string>();
+        } catch (const YAML::Exception&) {
+            fail("expected a string");
+        }
+    }
+    bool boolean() const
+    {
+        try {
+            return node.as<bool>();
+        } catch (const YAML::Exception&) {
+            fail("expected true or false");
+        }
+    }
+    Vec3 vec3() const
+    {
+        if (!node.IsSequence() || node.size() != 3) fail("expected a list of three numbers [x, y, z]");
+        return Vec3(item(0).num(), item(1).num(), item(2).num());
+    }
+};
+
+Ctx required(const Ctx& c, const std::string& key)
+{
+    if (!c.has(key)) c.fail("missing required key '" + key + "'");
+    return c.child(key);
+}
+
+// Optional numerical setting: reads it or records the default in the node.
+double opt_num(const Ctx& c, const std::string& key, double def, double lo, double hi, bool lo_open = false)
+{
+    if (c.has(key)) return c.child(key).num(lo, hi, lo_open);
+    c.node[key] = def;
+    return def;
+}
+std::string opt_str(const Ctx& c, const std::string& key, const std::string& def, std::initializer_list<const char*> valid)
+{
+    const std::string v = c.has(key) ? c.child(key).str() : def;
+    if (!c.has(key)) c.node[key] = def;
+    for (const auto* ok : valid)
+        if (v == ok) return v;
+    std::string list;
+    for (const auto* ok : valid) list += (list.empty() ? "" : ", ") + std::string(ok);
+    c.child(key).fail("'" + v + "' is not one of: " + list);
+}
+
+std::pair<int, int> read_pair(const Ctx& c, const MaterialTable& mats)
+{
+    const Ctx p = required(c, "pair");
+    if (!p.node.IsSequence() || p.node.size() != 2) p.fail("expected [materialA, materialB]");
+    return {mats.require(p.item(0).str(), p.where()), mats.require(p.item(1).str(), p.where())};
+}
+
+void read_particles_file(const Ctx& c, const std::filesystem::path& file, double rc_factor, Simulation& sim)
+{
+    const auto rows = read_csv(file);
+    if (rows.empty()) c.fail("particle file " + file.string() + " is empty");
+    std::map<std::string, std::size_t> col;
+    for (std::size_t k = 0; k < rows[0].size(); ++k) col[rows[0][k]] = k;
+    for (const char* need : {"id", "material", "x", "y", "z", "radius"})
+        if (!col.count(need)) c.fail("particle file " + file.string() + " has no column '" + need + "'");
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const auto& row = rows[r];
+        auto num = [&](const char* name) {
+            try {
+                return std::stod(row.at(col.at(name)));
+            } catch (const std::exception&) {
+                throw InputError(file.string() + ":" + std::to_string(r + 1) + ": column '" + name + "' is not a number");
+            }
+        };
+        const std::string here = file.string() + ":" + std::to_string(r + 1);
+        const int mat = sim.materials.require(row.at(col.at("material")), here);
+        const double rad = num("radius");
+        if (!(rad > 0)) throw InputError(here + ": radius " + row.at(col.at("radius")) + " m is outside (0, inf)");
+        const double rc = col.count("contact_radius") ? num("contact_radius") : rc_factor * rad;
+        const Index i = sim.particles.add(static_cast<Id>(num("id")), mat, Vec3(num("x"), num("y"), num("z")), rad, rc);
+        if (col.count("vx")) sim.particles.v[i] = Vec3(num("vx"), num("vy"), num("vz"));
+        if (col.count("region")) sim.particles.region[i] = static_cast<int>(num("region"));
+        if (col.count("fixed")) sim.particles.fixed[i] = num("fixed") != 0.0;
+    }
+}
+
+}  // namespace
+
+RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
+{
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(file.string());
+    } catch (const YAML::BadFile&) {
+        throw InputError(file.string() + ": cannot open the case file");
+    } catch (const YAML::ParserException& e) {
+        throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    }
+    const std::string fname = file.string();
+    const Ctx top{fname, root, ""};
+    top.keys({"materials", "interactions", "contact", "bonds", "particles", "walls", "gravity", "time", "neighbour",
+              "output", "threads"});
+    const std::filesystem::path base = file.parent_path();
+
+    // Materials.
+    const Ctx mats = required(top, "materials");
+    if (!mats.node.IsMap() || mats.node.size() == 0) mats.fail("expected at least one named material");
+    for (const auto& kv : mats.node) {
+        const std::string name = kv.first.as<std::string>();
+        const Ctx m = mats.child(name);
+        m.keys({"density", "shear_modulus", "poisson_ratio"});
+        Material mat{name, required(m, "density").num(0, 1e5, true), required(m, "shear_modulus").num(0, 1e15, true),
+                     required(m, "poisson_ratio").num(-1, 0.5, true)};
+        sim.materials.add(mat);
+    }
+    // Interactions.
+    const Ctx inter = required(top, "interactions");
+    if (!inter.node.IsSequence()) inter.fail("expected a list of material pairs");
+    for (std::size_t k = 0; k < inter.node.size(); ++k) {
+        const Ctx c = inter.item(k);
+        c.keys({"pair", "restitution", "static_friction", "rolling_friction"});
+        const auto [a, b] = read_pair(c, sim.materials);
+        sim.materials.set_interaction(a, b, Interaction{required(c, "restitution").num(0, 1, true),
+                                                        required(c, "static_friction").num(0, 10),
+                                                        required(c, "rolling_friction").num(0, 10)});
+    }
+    // Contact model.
+    {
+        const Ctx c = top.has("contact") ? top.child("contact") : Ctx{fname, root["contact"] = YAML::Node(YAML::NodeType::Map), "contact"};
+        c.keys({"law", "damping", "rolling", "rolling_coeffs"});
+        opt_str(c, "law", "hertz_mindlin", {"hertz_mindlin"});
+        sim.settings.edem_damping = opt_str(c, "damping", "exact", {"exact", "edem"}) == "edem";
+        const std::string roll = c.has("rolling") ? c.child("rolling").str() : "none";
+        if (!c.has("rolling")) c.node["rolling"] = "none";
+        sim.settings.rolling_law = roll;
+        if (c.has("rolling_coeffs")) {
+            const Ctx rc = c.child("rolling_coeffs");
+            if (!rc.node.IsMap()) rc.fail("expected a mapping of coefficient: value");
+            for (const auto& kv : rc.node)
+                sim.settings.rolling_coeffs.push_back({kv.first.as<std::string>(), rc.child(kv.first.as<std::string>()).num()});
+        }
+        make_rolling_law(roll, sim.settings.rolling_coeffs, c.child("rolling").where());  // validate now
+    }
+    // Bonds.
+    if (top.has("bonds")) {
+        const Ctx b = top.child("bonds");
+        b.keys({"formation_time", "tension", "types"});
+        sim.settings.form_bonds = true;
+        sim.settings.bond_formation_time = opt_num(b, "formation_time", 0.0, 0.0, 1e9);
+        sim.settings.bond_options.absolute_tension = opt_str(b, "tension", "signed", {"signed", "absolute"}) == "absolute";
+        const Ctx types = required(b, "types");
+        if (!types.node.IsSequence()) types.fail("expected a list of bond types");
+        for (std::size_t k = 0; k < types.node.size(); ++k) {
+            const Ctx t = types.item(k);
+            t.keys({"pair", "normal_stiffness", "shear_stiffness", "normal_strength", "shear_strength", "radius_factor",
+                    "damping_ratio"});
+            BondType bt;
+            std::tie(bt.material_a, bt.material_b) = read_pair(t, sim.materials);
+            bt.name = sim.materials[bt.material_a].name + "-" + sim.materials[bt.material_b].name;
+            if (sim.bond_type_of(bt.material_a, bt.material_b) >= 0) t.fail("bond type " + bt.name + " is defined twice");
+            bt.normal_stiffness = required(t, "normal_stiffness").num(0, 1e30, true);
+            bt.shear_stiffness = required(t, "shear_stiffness").num(0, 1e30, true);
+            bt.normal_strength = required(t, "normal_strength").num(0, 1e40, true);
+            bt.shear_strength = required(t, "shear_strength").num(0, 1e40, true);
+            bt.radius_factor = opt_num(t, "radius_factor", 1.0, 0.0, 10.0, true);
+            bt.damping_ratio = opt_num(t, "damping_ratio", 0.0, 0.0, 1.0);
+            sim.bond_types.push_back(bt);
+        }
+    }
+    // Particles.
+    {
+        const Ctx p = required(top, "particles");
+        p.keys({"contact_radius_factor", "file", "blocks"});
+        const double rcf = opt_num(p, "contact_radius_factor", 1.1, 1.0, 3.0);
+        if (!p.has("file") && !p.has("blocks")) p.fail("give 'file' or 'blocks' (or both)");
+        if (p.has("file")) read_particles_file(p.child("file"), base / p.child("file").str(), rcf, sim);
+        if (p.has("blocks")) {
+            const Ctx bl = p.child("blocks");
+            Id next = 1;
+            for (Id id : sim.particles.id) next = std::max(next, id + 1);
+            for (std::size_t k = 0; k < bl.node.size(); ++k) {
+                const Ctx c = bl.item(k);
+                c.keys({"material", "radius", "spacing", "origin", "counts", "velocity", "region"});
+                const int mat = sim.materials.require(required(c, "material").str(), c.where());
+                const double r = required(c, "radius").num(0, 10, true);
+                const double a = required(c, "spacing").num(0, 100, true);
+                const Vec3 o = required(c, "origin").vec3();
+                const Vec3 n = required(c, "counts").vec3();
+                const Vec3 v = c.has("velocity") ? c.child("velocity").vec3() : Vec3::Zero();
+                const int region = c.has("region") ? static_cast<int>(c.child("region").num(-1, 1e6)) : -1;
+                for (int iz = 0; iz < static_cast<int>(n.z()); ++iz)
+                    for (int iy = 0; iy < static_cast<int>(n.y()); ++iy)
+                        for (int ix = 0; ix < static_cast<int>(n.x()); ++ix) {
+                            const Index i = sim.particles.add(next++, mat, o + a * Vec3(ix, iy, iz), r, rcf * r);
+                            sim.particles.v[i] = v;
+                            sim.particles.region[i] = region;
+                        }
+            }
+        }
+    }
+    // Walls.
+    if (top.has("walls")) {
+        const Ctx w = top.child("walls");
+        for (std::size_t k = 0; k < w.node.size(); ++k) {
+            const Ctx c = w.item(k);
+            const std::string type = required(c, "type").str();
+            const std::string name = required(c, "name").str();
+            const int mat = sim.materials.require(required(c, "material").str(), c.where());
+            if (type == "plane") {
+                c.keys({"name", "type", "material", "point", "normal", "velocity"});
+                const Vec3 nrm = required(c, "normal").vec3();
+                if (!(nrm.norm() > 0)) c.child("normal").fail("the normal must not be zero");
+                sim.planes.push_back(PlaneWall{name, mat, required(c, "point").vec3(), nrm.normalized(),
+                                               c.has("velocity") ? c.child("velocity").vec3() : Vec3::Zero()});
+            } else if (type == "stl") {
+                c.keys({"name", "type", "material", "file", "scale", "translate", "velocity", "angular_velocity"});
+                const TriangleMesh mesh = read_stl(base / required(c, "file").str());
+                const double scale = opt_num(c, "scale", 1.0, 0.0, 1e6, true);
+                const Vec3 tr = c.has("translate") ? c.child("translate").vec3() : Vec3::Zero();
+                MeshWall mw;
+                mw.name = name;
+                mw.material = mat;
+                for (const auto& v : mesh.vertices) mw.vertices0.push_back(scale * v + tr);
+                mw.triangles = mesh.triangles;
+                Vec3 c0 = Vec3::Zero();
+                for (const auto& v : mw.vertices0) c0 += v;
+                mw.centre0 = c0 / static_cast<double>(std::max<std::size_t>(1, mw.vertices0.size()));
+                mw.velocity = c.has("velocity") ? c.child("velocity").vec3() : Vec3::Zero();
+                mw.angular_velocity = c.has("angular_velocity") ? c.child("angular_velocity").vec3() : Vec3::Zero();
+                sim.meshes.push_back(mw);
+            } else {
+                c.child("type").fail("unknown wall type '" + type + "'; valid: plane, stl");
+            }
+        }
+    }
+    sim.settings.gravity = top.has("gravity") ? top.child("gravity").vec3() : Vec3(0, 0, -9.81);
+    if (!top.has("gravity")) root["gravity"] = std::vector<double>{0, 0, -9.81};
+
+    RunSettings rs;
+    const Ctx t = required(top, "time");
+    t.keys({"step", "end", "safety_factor", "allow_unsafe"});
+    sim.settings.time_step = required(t, "step").num(0, 1, true);
+    rs.end_time = required(t, "end").num(0, 1e9, true);
+    sim.settings.safety_factor = opt_num(t, "safety_factor", 0.5, 0, 1, true);
+    sim.settings.allow_unsafe_time_step = t.has("allow_unsafe") ? t.child("allow_unsafe").boolean() : false;
+    if (top.has("neighbour")) {
+        const Ctx nb = top.child("neighbour");
+        nb.keys({"skin"});
+        sim.settings.skin = opt_num(nb, "skin", 0.0, 0.0, 1.0);
+    }
+    {
+        const Ctx o = top.has("output") ? top.child("output") : Ctx{fname, root["output"] = YAML::Node(YAML::NodeType::Map), "output"};
+        o.keys({"directory", "vtk_interval", "csv_interval", "checkpoint_interval"});
+        const std::string dir = o.has("directory") ? o.child("directory").str() : "results";
+        if (!o.has("directory")) o.node["directory"] = dir;
+        rs.output_dir = base / dir;
+        rs.vtk_interval = opt_num(o, "vtk_interval", rs.end_time / 50, 0, 1e9, true);
+        rs.csv_interval = opt_num(o, "csv_interval", rs.end_time / 1000, 0, 1e9, true);
+        rs.checkpoint_interval = opt_num(o, "checkpoint_interval", 0.0, 0, 1e9);
+    }
+    rs.threads = top.has("threads") ? static_cast<int>(top.child("threads").num(0, 1024)) : 0;
+    YAML::Emitter em;
+    em << root;
+    rs.resolved_yaml = std::string(em.c_str()) + "\n";
+    return rs;
+}
+
+}  // namespace dem::io

@@ -1,0 +1,266 @@
+// Checkpoint and restart of a Simulation: the full dynamic state in a
+// versioned little-endian binary file, written atomically.
+//
+// What is stored: time, step, the particle state, every bond with its
+// history, the contact pairs in touch with their histories (keyed by global
+// ids), the plane and mesh contact histories, the energy accounts and the
+// break events. The neighbour lists are rebuilt on restart; since forces are
+// gathered in global-id order and only touching pairs contribute, the
+// continued run is bit-identical to an uninterrupted one (same thread count
+// or not: results do not depend on it).
+#include "dem/io/atomic_file.hpp"
+#include "dem/sim/simulation.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace dem {
+
+namespace {
+
+constexpr char magic[8] = {'C', 'L', 'A', 'M', 'D', 'E', 'M', '1'};
+
+struct Out {
+    std::ostringstream s;
+    template <class T> void put(const T& v) { s.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
+    void vec(const Vec3& v) { put(v.x()); put(v.y()); put(v.z()); }
+    template <class T> void arr(const std::vector<T>& a)
+    {
+        put<std::uint64_t>(a.size());
+        if (!a.empty()) s.write(reinterpret_cast<const char*>(a.data()), static_cast<std::streamsize>(a.size() * sizeof(T)));
+    }
+    void varr(const std::vector<Vec3>& a)
+    {
+        put<std::uint64_t>(a.size());
+        for (const auto& v : a) vec(v);
+    }
+};
+
+struct In {
+    std::istringstream s;
+    std::string file;
+    template <class T> T get()
+    {
+        T v;
+        if (!s.read(reinterpret_cast<char*>(&v), sizeof(T)))
+            throw InputError(file + ": checkpoint is truncated or corrupt");
+        return v;
+    }
+    Vec3 vec() { const double x = get<double>(), y = get<double>(), z = get<double>(); return {x, y, z}; }
+    template <class T> void arr(std::vector<T>& a, std::size_t expect, const char* what)
+    {
+        const auto n = get<std::uint64_t>();
+        if (expect != static_cast<std::size_t>(-1) && n != expect)
+            throw InputError(file + ": checkpoint " + what + " has " + std::to_string(n) + " entries, the model "
+                             + std::to_string(expect));
+        a.resize(n);
+        if (n && !s.read(reinterpret_cast<char*>(a.data()), static_cast<std::streamsize>(n * sizeof(T))))
+            throw InputError(file + ": checkpoint is truncated or corrupt");
+    }
+    void varr(std::vector<Vec3>& a, std::size_t expect, const char* what)
+    {
+        const auto n = get<std::uint64_t>();
+        if (expect != static_cast<std::size_t>(-1) && n != expect)
+            throw InputError(file + ": checkpoint " + what + " has " + std::to_string(n) + " entries, the model "
+                             + std::to_string(expect));
+        a.resize(n);
+        for (auto& v : a) v = vec();
+    }
+};
+
+constexpr std::size_t any = static_cast<std::size_t>(-1);
+
+}  // namespace
+
+void Simulation::write_checkpoint(const std::filesystem::path& file) const
+{
+    Out o;
+    o.s.write(magic, 8);
+    o.put(time_);
+    o.put(step_);
+    o.put<std::uint8_t>(bonds_formed_);
+    o.put(work_in_);
+    o.put(mech0_);
+    const ParticleStore& p = particles;
+    o.arr(p.id);
+    o.varr(p.x);
+    o.varr(p.v);
+    o.varr(p.omega);
+    o.put<std::uint64_t>(p.q.size());
+    for (const auto& q : p.q) { o.put(q.w()); o.put(q.x()); o.put(q.y()); o.put(q.z()); }
+    o.varr(p.f);
+    o.varr(p.torque);
+    o.varr(p.f_ext);
+    o.varr(p.t_ext);
+    o.arr(p.broken_bonds);
+    o.arr(p.fixed);
+    // Bonds, with ids (storage indices are not part of the state).
+    o.put<std::uint64_t>(bonds.size());
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+        o.put(p.id[bonds.a[k]]);
+        o.put(p.id[bonds.b[k]]);
+        o.put(bonds.type[k]);
+        o.put(bonds.broken[k]);
+        o.put(bonds.radius[k]);
+        o.put(bonds.length0[k]);
+        o.put(bonds.Fn[k]);
+        o.vec(bonds.Fs[k]);
+        o.put(bonds.Mt[k]);
+        o.vec(bonds.Mb[k]);
+        o.vec(bonds.n_prev[k]);
+        o.put(bonds.utilisation[k]);
+    }
+    // Contact histories of pairs in the list (non-zero ones suffice).
+    std::uint64_t nh = 0;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) nh += !(pair_xi_[k].isZero(0) && pair_mr_[k].isZero(0));
+    o.put(nh);
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        if (pair_xi_[k].isZero(0) && pair_mr_[k].isZero(0)) continue;
+        o.put(p.id[pairs_[k].i]);
+        o.put(p.id[pairs_[k].j]);
+        o.vec(pair_xi_[k]);
+        o.vec(pair_mr_[k]);
+    }
+    o.varr(plane_xi_);
+    o.varr(plane_mr_);
+    o.put<std::uint64_t>(mesh_cand_.size());
+    for (const auto& mc : mesh_cand_) {
+        std::uint64_t c = 0;
+        for (std::size_t e = 0; e < mc.tri.size(); ++e) c += !(mc.xi[e].isZero(0) && mc.mr[e].isZero(0));
+        o.put(c);
+        for (std::size_t e = 0; e < mc.tri.size(); ++e) {
+            if (mc.xi[e].isZero(0) && mc.mr[e].isZero(0)) continue;
+            o.put(p.id[mc.particle[e]]);
+            o.put(mc.tri[e]);
+            o.vec(mc.xi[e]);
+            o.vec(mc.mr[e]);
+        }
+    }
+    o.put<std::uint64_t>(events_.size());
+    for (const auto& e : events_) {
+        o.put(e.time); o.put(e.id_a); o.put(e.id_b); o.vec(e.position);
+        o.put(e.mode); o.put(e.bond_type); o.put(e.region); o.put(e.sigma); o.put(e.tau);
+    }
+    o.put<std::uint64_t>(wall_loads_.size());
+    for (const auto& w : wall_loads_) {
+        o.vec(w.force);
+        o.vec(w.torque);
+    }
+    io::write_file_atomic(file, o.s.str());
+}
+
+void Simulation::read_checkpoint(const std::filesystem::path& file)
+{
+    if (!initialised_) initialise();
+    std::ifstream f(file, std::ios::binary);
+    if (!f) throw InputError(file.string() + ": cannot open checkpoint");
+    std::ostringstream buf;
+    buf << f.rdbuf();
+    In in{std::istringstream(buf.str()), file.string()};
+    char m[8];
+    if (!in.s.read(m, 8) || std::memcmp(m, magic, 8) != 0)
+        throw InputError(file.string() + ": not a clamdem checkpoint (bad magic)");
+    time_ = in.get<double>();
+    step_ = in.get<long>();
+    bonds_formed_ = in.get<std::uint8_t>() != 0;
+    work_in_ = in.get<double>();
+    mech0_ = in.get<double>();
+    ParticleStore& p = particles;
+    const std::size_t n = p.size();
+    std::vector<Id> ids;
+    in.arr(ids, n, "particle count");
+    if (ids != p.id) throw InputError(file.string() + ": checkpoint particle ids differ from the model's");
+    in.varr(p.x, n, "positions");
+    in.varr(p.v, n, "velocities");
+    in.varr(p.omega, n, "angular velocities");
+    if (in.get<std::uint64_t>() != n) throw InputError(file.string() + ": checkpoint orientation count differs");
+    for (auto& q : p.q) {
+        const double w = in.get<double>(), x = in.get<double>(), y = in.get<double>(), z = in.get<double>();
+        q = Quat(w, x, y, z);
+    }
+    in.varr(p.f, n, "forces");
+    in.varr(p.torque, n, "torques");
+    in.varr(p.f_ext, n, "external forces");
+    in.varr(p.t_ext, n, "external torques");
+    in.arr(p.broken_bonds, n, "broken-bond counts");
+    in.arr(p.fixed, n, "fixed flags");
+    std::map<Id, Index> index;
+    for (std::size_t i = 0; i < n; ++i) index[p.id[i]] = static_cast<Index>(i);
+    auto idx = [&](Id gid) {
+        auto it = index.find(gid);
+        if (it == index.end()) throw InputError(file.string() + ": checkpoint names unknown particle " + std::to_string(gid));
+        return it->second;
+    };
+    bonds.clear();
+    const auto nb = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < nb; ++k) {
+        const Index a = idx(in.get<Id>()), b = idx(in.get<Id>());
+        const int t = in.get<int>();
+        if (t < 0 || t >= static_cast<int>(bond_types.size()))
+            throw InputError(file.string() + ": checkpoint bond type out of range");
+        bonds.add(a, b, t, 0.0, p.x[a], p.x[b]);
+        bonds.broken[k] = in.get<std::uint8_t>();
+        bonds.radius[k] = in.get<double>();
+        bonds.length0[k] = in.get<double>();
+        bonds.Fn[k] = in.get<double>();
+        bonds.Fs[k] = in.vec();
+        bonds.Mt[k] = in.get<double>();
+        bonds.Mb[k] = in.vec();
+        bonds.n_prev[k] = in.vec();
+        bonds.utilisation[k] = in.get<double>();
+    }
+    index_bonds();
+    // Contact histories: rebuild the list, then place the stored histories.
+    rebuild_lists();
+    std::map<std::pair<Id, Id>, std::size_t> where;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) where[{p.id[pairs_[k].i], p.id[pairs_[k].j]}] = k;
+    const auto nh = in.get<std::uint64_t>();
+    for (std::uint64_t h = 0; h < nh; ++h) {
+        const Id a = in.get<Id>(), b = in.get<Id>();
+        const Vec3 xi = in.vec(), mr = in.vec();
+        auto it = where.find({a, b});
+        if (it == where.end())
+            throw InputError(file.string() + ": checkpoint contact " + std::to_string(a) + "-" + std::to_string(b)
+                             + " is not within the neighbour search");
+        pair_xi_[it->second] = xi;
+        pair_mr_[it->second] = mr;
+    }
+    in.varr(plane_xi_, n * planes.size(), "plane histories");
+    in.varr(plane_mr_, n * planes.size(), "plane rolling histories");
+    const auto nm = in.get<std::uint64_t>();
+    if (nm != meshes.size()) throw InputError(file.string() + ": checkpoint mesh count differs from the model's");
+    for (auto& mc : mesh_cand_) {
+        std::map<std::pair<Id, int>, std::size_t> wh;
+        for (std::size_t e = 0; e < mc.tri.size(); ++e) wh[{p.id[mc.particle[e]], mc.tri[e]}] = e;
+        const auto c = in.get<std::uint64_t>();
+        for (std::uint64_t e = 0; e < c; ++e) {
+            const Id pid = in.get<Id>();
+            const int tri = in.get<int>();
+            const Vec3 xi = in.vec(), mr = in.vec();
+            auto it = wh.find({pid, tri});
+            if (it == wh.end()) throw InputError(file.string() + ": checkpoint mesh contact not found");
+            mc.xi[it->second] = xi;
+            mc.mr[it->second] = mr;
+        }
+    }
+    events_.clear();
+    const auto ne = in.get<std::uint64_t>();
+    for (std::uint64_t e = 0; e < ne; ++e) {
+        BreakEvent ev;
+        ev.time = in.get<double>(); ev.id_a = in.get<Id>(); ev.id_b = in.get<Id>(); ev.position = in.vec();
+        ev.mode = in.get<BreakMode>(); ev.bond_type = in.get<int>(); ev.region = in.get<int>();
+        ev.sigma = in.get<double>(); ev.tau = in.get<double>();
+        events_.push_back(ev);
+    }
+    if (in.get<std::uint64_t>() != wall_loads_.size())
+        throw InputError(file.string() + ": checkpoint wall count differs from the model's");
+    for (auto& w : wall_loads_) {
+        w.force = in.vec();
+        w.torque = in.vec();
+    }
+    for (auto& mesh : meshes) mesh.move_to(time_);
+}
+
+}  // namespace dem

@@ -1,0 +1,157 @@
+// Hertz-Mindlin: force-overlap law, restitution, contact duration,
+// sphere on a plane (sliding to rolling), rolling resistance.
+#include "../support.hpp"
+#include "dem/contact/hertz_mindlin.hpp"
+#include "dem/contact/restitution.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace dem;
+
+namespace {
+
+struct Impact {
+    double restitution, duration, max_overlap;
+    std::vector<std::pair<double, double>> curve;  // (overlap, |F|) on loading
+};
+
+// Two equal spheres head-on at relative speed 2*v0, no gravity.
+Impact head_on(double e, double v0, bool edem = false)
+{
+    Simulation s;
+    test::one_material(s, 2600, 1.5e9, 0.28, e, 0.0, 0.0);
+    const double r = 0.6e-3;
+    s.particles.add(1, 0, Vec3(0, 0, 0), r, r);
+    s.particles.add(2, 0, Vec3(2 * r + 1e-9, 0, 0), r, r);
+    s.particles.v[0] = Vec3(v0, 0, 0);
+    s.particles.v[1] = Vec3(-v0, 0, 0);
+    s.settings.gravity = Vec3::Zero();
+    s.settings.time_step = 1e-9;
+    s.settings.edem_damping = edem;
+    s.initialise();
+    Impact out{0, 0, 0, {}};
+    double t_start = -1, t_end = -1;
+    for (int k = 0; k < 200000 && t_end < 0; ++k) {
+        s.step();
+        const double d = 2 * r - (s.particles.x[1] - s.particles.x[0]).norm();
+        if (d > 0 && t_start < 0) t_start = s.time();
+        if (d > out.max_overlap) {
+            out.max_overlap = d;
+            out.curve.emplace_back(d, s.particles.f[1].norm());
+        }
+        if (t_start >= 0 && d <= 0) t_end = s.time();
+    }
+    out.duration = t_end - t_start;
+    out.restitution = (s.particles.v[1].x() - s.particles.v[0].x()) / (2 * v0);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("Hertz normal force follows 4/3 E* sqrt(R*) delta^1.5", "[contact]")
+{
+    PairConstants pc;
+    pc.E_star = 1.0e9;
+    pc.G_star = 0.4e9;
+    const double R = 0.5e-3;
+    for (double delta : {1e-7, 1e-6, 5e-6}) {
+        Vec3 xi = Vec3::Zero();
+        const auto r = hertz_mindlin(pc, Vec3(1, 0, 0), delta, Vec3::Zero(), R, 1e-6, 1e-8, xi);
+        CHECK(r.F_n == Approx(4.0 / 3.0 * 1e9 * std::sqrt(R) * std::pow(delta, 1.5)).epsilon(1e-12));
+        CHECK(r.S_n == Approx(2.0 * 1e9 * std::sqrt(R * delta)).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("Undamped head-on impact matches Hertz theory (force curve, overlap, duration)", "[contact]")
+{
+    const double v0 = 0.5;
+    const Impact im = head_on(1.0, v0);
+    const double E = 2 * 1.5e9 * 1.28, nu = 0.28;
+    const double E_star = 1.0 / (2 * (1 - nu * nu) / E);
+    const double R_star = 0.3e-3;
+    const double m = 2600 * 4.0 / 3.0 * pi * std::pow(0.6e-3, 3);
+    const double m_star = m / 2;
+    const double v = 2 * v0;
+    const double dmax = std::pow(15 * m_star * v * v / (16 * E_star * std::sqrt(R_star)), 0.4);
+    CHECK(im.max_overlap == Approx(dmax).epsilon(0.002));
+    CHECK(im.duration == Approx(2.9432 * dmax / v).epsilon(0.02));
+    CHECK(im.restitution == Approx(1.0).epsilon(1e-4));
+    for (const auto& [d, f] : im.curve)
+        if (d > 0.1 * dmax) CHECK(f == Approx(4.0 / 3.0 * E_star * std::sqrt(R_star) * std::pow(d, 1.5)).epsilon(0.01));
+}
+
+TEST_CASE("Restitution is reproduced within 2% (exact damping mapping)", "[contact]")
+{
+    for (double e : {0.1, 0.28, 0.5, 0.9}) {
+        INFO("e = " << e);
+        CHECK(head_on(e, 0.5).restitution == Approx(e).epsilon(0.02));
+        CHECK(head_on(e, 2.0).restitution == Approx(e).epsilon(0.02));  // speed-independent
+        CHECK(restitution_of_gamma(gamma_n_for_restitution(e)) == Approx(e).epsilon(1e-6));
+    }
+}
+
+TEST_CASE("EDEM's damping formula gives a restitution that differs from its input", "[contact]")
+{
+    // Documented in restitution.hpp: EDEM's form is not the exact inverse.
+    const double got = head_on(0.5, 0.5, true).restitution;
+    CHECK(got == Approx(restitution_of_gamma(edem_gamma_n(0.5))).epsilon(0.01));
+    CHECK(std::fabs(got - 0.5) > 0.02);
+}
+
+TEST_CASE("A sliding sphere on a plane starts rolling at 5/7 v0", "[contact]")
+{
+    Simulation s;
+    const double mu = 0.3, g = 9.81, r = 1e-3, v0 = 0.1;
+    test::one_material(s, 2600, 1e8, 0.3, 0.5, mu, 0.0);
+    s.particles.add(1, 0, Vec3(0, 0, r), r, r);
+    s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+    s.settings.time_step = 1e-6;
+    s.initialise();
+    // Settle on the floor first, then launch.
+    for (int k = 0; k < 5000; ++k) s.step();
+    s.particles.v[0] = Vec3(v0, 0, 0);
+    s.particles.omega[0].setZero();
+    const double t0 = s.time();
+    double t_roll = -1;
+    while (s.time() - t0 < 3 * 2 * v0 / (7 * mu * g)) {
+        s.step();
+        const double slip = s.particles.v[0].x() - s.particles.omega[0].y() * r;
+        if (t_roll < 0 && slip < 1e-3 * v0) t_roll = s.time() - t0;
+    }
+    CHECK(s.particles.v[0].x() == Approx(5.0 / 7.0 * v0).epsilon(0.005));
+    CHECK(t_roll == Approx(2 * v0 / (7 * mu * g)).epsilon(0.02));
+}
+
+TEST_CASE("Constant directional torque stops a rolling sphere at t = 7 v / (5 mu_r g)", "[contact]")
+{
+    const double mu_r = 0.2, g = 9.81, r = 1e-3, v0 = 0.05;
+    for (const char* law : {"constant_directional_torque"}) {
+        Simulation s;
+        test::one_material(s, 2600, 1e8, 0.3, 0.5, 0.5, mu_r);
+        s.particles.add(1, 0, Vec3(0, 0, r), r, r);
+        s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+        s.settings.time_step = 1e-6;
+        s.settings.rolling_law = law;
+        s.initialise();
+        for (int k = 0; k < 5000; ++k) s.step();
+        s.particles.v[0] = Vec3(v0, 0, 0);
+        s.particles.omega[0] = Vec3(0, v0 / r, 0);
+        const double t0 = s.time(), x0 = s.particles.x[0].x();
+        double t_stop = -1;
+        while (t_stop < 0 && s.time() - t0 < 0.1) {
+            s.step();
+            if (s.particles.v[0].x() < 1e-4 * v0) t_stop = s.time() - t0;
+        }
+        const double a = 5.0 / 7.0 * mu_r * g;
+        CHECK(t_stop == Approx(v0 / a).epsilon(0.02));
+        CHECK(s.particles.x[0].x() - x0 == Approx(v0 * v0 / (2 * a)).epsilon(0.02));
+    }
+}
+
+TEST_CASE("Rolling-law registry knows every key and rejects unknown ones", "[contact]")
+{
+    for (const auto& k : rolling_law_keys()) CHECK_NOTHROW(make_rolling_law(k, {}, "test"));
+    CHECK_THROWS_WITH(make_rolling_law("sticky", {}, "contact.rolling"),
+                      Catch::Contains("unknown rolling law 'sticky'") && Catch::Contains("epsd_type_c"));
+}

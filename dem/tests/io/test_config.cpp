@@ -1,0 +1,100 @@
+// Bad input in a case file gets an error naming the file, line and key.
+#include "dem/io/config.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+using namespace dem;
+
+namespace {
+
+const char* good = R"(materials:
+  shell: {density: 2600, shear_modulus: 1.5e9, poisson_ratio: 0.28}
+  steel: {density: 7800, shear_modulus: 7.8e10, poisson_ratio: 0.3}
+interactions:
+  - {pair: [shell, shell], restitution: 0.22, static_friction: 0.41, rolling_friction: 0.23}
+  - {pair: [shell, steel], restitution: 0.28, static_friction: 0.62, rolling_friction: 0.16}
+particles:
+  blocks:
+    - {material: shell, radius: 0.6e-3, spacing: 1.2e-3, origin: [0, 0, 1e-3], counts: [2, 2, 2]}
+walls:
+  - {name: plate, type: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}
+time: {step: 1.0e-7, end: 1.0e-5}
+)";
+
+std::filesystem::path write(const std::string& text)
+{
+    static int n = 0;
+    const auto p = std::filesystem::temp_directory_path() / ("clamdem_cfg_" + std::to_string(++n) + ".yaml");
+    std::ofstream(p) << text;
+    return p;
+}
+
+std::string replace(std::string s, const std::string& a, const std::string& b)
+{
+    const auto k = s.find(a);
+    REQUIRE(k != std::string::npos);
+    return s.replace(k, a.size(), b);
+}
+
+}  // namespace
+
+TEST_CASE("A valid case file loads and runs", "[io][config]")
+{
+    Simulation s;
+    const auto rs = io::load_case(write(good), s);
+    CHECK(s.particles.size() == 8);
+    CHECK(rs.end_time == 1e-5);
+    CHECK(rs.resolved_yaml.find("safety_factor: 0.5") != std::string::npos);  // defaults recorded
+    s.initialise();
+    for (int k = 0; k < 10; ++k) s.step();
+    CHECK(s.time() == Approx(1e-6));
+}
+
+TEST_CASE("Bad case files give errors with file, line and key", "[io][config]")
+{
+    auto err = [](const std::string& text) {
+        Simulation s;
+        const auto p = write(text);
+        try {
+            io::load_case(p, s);
+            s.initialise();
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    SECTION("malformed YAML")
+    {
+        const auto m = err(replace(good, "counts: [2, 2, 2]}", "counts: [2, 2, 2]"));
+        CHECK_THAT(m, Catch::Contains("clamdem_cfg_") && Catch::Contains("YAML syntax error"));
+    }
+    SECTION("unknown key, with the valid keys listed")
+    {
+        const auto m = err(replace(good, "density: 2600", "densty: 2600"));
+        CHECK_THAT(m, Catch::Contains(":2:") && Catch::Contains("materials.shell.densty")
+                          && Catch::Contains("valid keys: density, shear_modulus, poisson_ratio"));
+    }
+    SECTION("missing material")
+    {
+        const auto m = err(replace(good, "material: steel, point", "material: iron, point"));
+        CHECK_THAT(m, Catch::Contains(":11:") && Catch::Contains("unknown material 'iron'")
+                          && Catch::Contains("shell, steel"));
+    }
+    SECTION("negative radius")
+    {
+        const auto m = err(replace(good, "radius: 0.6e-3", "radius: -0.6e-3"));
+        CHECK_THAT(m, Catch::Contains(":9:") && Catch::Contains("radius") && Catch::Contains("outside the accepted range"));
+    }
+    SECTION("a time step too large")
+    {
+        const auto m = err(replace(good, "step: 1.0e-7", "step: 1.0e-5"));
+        CHECK_THAT(m, Catch::Contains("time.step") && Catch::Contains("Rayleigh") && Catch::Contains("material 'shell'"));
+    }
+    SECTION("missing required key")
+    {
+        const auto m = err(replace(good, "restitution: 0.22, ", ""));
+        CHECK_THAT(m, Catch::Contains(":5:") && Catch::Contains("missing required key 'restitution'"));
+    }
+}

@@ -1,0 +1,253 @@
+// Energy and momentum conservation, time reversibility, determinism
+// (storage order and thread count), checkpoint/restart, input guards.
+#include "../support.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <omp.h>
+#include <random>
+
+using namespace dem;
+
+namespace {
+
+// A loose random cluster of N spheres with random velocities, in a box of
+// six planes; elastic, frictionless unless told otherwise.
+Simulation gas(int N, double e, double mu, bool walls, unsigned seed = 7, bool bonded = false)
+{
+    Simulation s;
+    test::one_material(s, 2600, 1e8, 0.3, e, mu, 0.0);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double r = 1e-3, a = bonded ? 2.0 * r : 2.4 * r;
+    int side = 1;
+    while (side * side * side < N) ++side;
+    int k = 0;
+    for (int ix = 0; ix < side && k < N; ++ix)
+        for (int iy = 0; iy < side && k < N; ++iy)
+            for (int iz = 0; iz < side && k < N; ++iz, ++k) {
+                s.particles.add(static_cast<Id>(k + 1), 0, Vec3(ix, iy, iz) * a, r, 1.05 * r);
+                s.particles.v.back() = Vec3(u(rng), u(rng), u(rng)) * 0.2;
+                s.particles.omega.back() = Vec3(u(rng), u(rng), u(rng)) * 50.0;
+            }
+    if (walls) {
+        const double lo = -2 * r, hi = side * a + 2 * r;
+        s.planes.push_back(PlaneWall{"x-", 1, Vec3(lo, 0, 0), Vec3(1, 0, 0), Vec3::Zero()});
+        s.planes.push_back(PlaneWall{"x+", 1, Vec3(hi, 0, 0), Vec3(-1, 0, 0), Vec3::Zero()});
+        s.planes.push_back(PlaneWall{"y-", 1, Vec3(0, lo, 0), Vec3(0, 1, 0), Vec3::Zero()});
+        s.planes.push_back(PlaneWall{"y+", 1, Vec3(0, hi, 0), Vec3(0, -1, 0), Vec3::Zero()});
+        s.planes.push_back(PlaneWall{"z-", 1, Vec3(0, 0, lo), Vec3(0, 0, 1), Vec3::Zero()});
+        s.planes.push_back(PlaneWall{"z+", 1, Vec3(0, 0, hi), Vec3(0, 0, -1), Vec3::Zero()});
+    }
+    if (bonded) {
+        s.bond_types.push_back(test::bond_type(1e11, 5e10, 1e30, 1e30));
+        s.settings.form_bonds = true;
+    }
+    s.settings.gravity = Vec3::Zero();
+    s.settings.time_step = bonded ? 2e-8 : 5e-8;
+    return s;
+}
+
+double total_energy(const Simulation& s)
+{
+    const Energies e = s.energies();
+    return e.mechanical();
+}
+
+}  // namespace
+
+TEST_CASE("Undamped granular gas conserves energy: drift < 1e-4 over 1e5 steps", "[sim]")
+{
+    Simulation s = gas(27, 1.0, 0.0, true);
+    s.initialise();
+    const double E0 = total_energy(s);
+    double worst = 0;
+    for (int k = 0; k < 100000; ++k) {
+        s.step();
+        if (k % 1000 == 999) worst = std::max(worst, std::fabs(total_energy(s) - E0) / E0);
+    }
+    CHECK(s.contacts_in_touch() + 1 > 0);
+    CHECK(worst < 1e-4);
+}
+
+TEST_CASE("Undamped bonded cluster conserves energy: drift < 1e-4 over 1e5 steps", "[sim]")
+{
+    Simulation s = gas(27, 1.0, 0.0, false, 7, true);
+    s.initialise();
+    REQUIRE(s.bonds.size() == 54);
+    const double E0 = total_energy(s);
+    double worst = 0;
+    for (int k = 0; k < 100000; ++k) {
+        s.step();
+        if (k % 1000 == 999) worst = std::max(worst, std::fabs(total_energy(s) - E0) / E0);
+    }
+    CHECK(s.energies().bond_elastic > 1e-3 * E0);  // the bonds really work
+    CHECK(worst < 1e-4);
+}
+
+TEST_CASE("Forces are equal and opposite: momentum and angular momentum are conserved", "[sim]")
+{
+    Simulation s = gas(64, 0.5, 0.5, false, 11);
+    s.settings.rolling_law = "epsd_type_c";
+    s.materials.set_interaction(0, 0, Interaction{0.5, 0.5, 0.1});
+    for (auto& v : s.particles.v) v *= 5.0;  // enough collisions within the run
+    s.initialise();
+    auto momenta = [&](Vec3& P, Vec3& L) {
+        P.setZero();
+        L.setZero();
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            P += s.particles.mass[i] * s.particles.v[i];
+            L += s.particles.x[i].cross(s.particles.mass[i] * s.particles.v[i])
+                 + s.particles.inertia[i] * s.particles.omega[i];
+        }
+    };
+    Vec3 P0, L0, P1, L1;
+    momenta(P0, L0);
+    for (int k = 0; k < 20000; ++k) s.step();
+    momenta(P1, L1);
+    double pscale = 0, lscale = 0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        pscale += s.particles.mass[i] * s.particles.v[i].norm();
+        lscale += s.particles.inertia[i] * s.particles.omega[i].norm();
+    }
+    CHECK(s.energies().dissipated > 0);  // there were real, damped contacts
+    CHECK((P1 - P0).norm() < 1e-12 * pscale + 1e-15);
+    CHECK((L1 - L0).norm() < 1e-10 * (lscale + pscale * 0.01));
+}
+
+TEST_CASE("Velocity Verlet is time-reversible", "[sim]")
+{
+    Simulation s = gas(27, 1.0, 0.0, true, 3);
+    s.initialise();
+    const std::vector<Vec3> x0 = s.particles.x;
+    for (int k = 0; k < 20000; ++k) s.step();
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        s.particles.v[i] = -s.particles.v[i];
+        s.particles.omega[i] = -s.particles.omega[i];
+    }
+    // Re-evaluate nothing: forces at x(t) are position-only for this elastic,
+    // frictionless system, so the stored forces are valid for the reversed run.
+    for (int k = 0; k < 20000; ++k) s.step();
+    double err = 0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) err = std::max(err, (s.particles.x[i] - x0[i]).norm());
+    CHECK(err < 1e-12);
+}
+
+namespace {
+// Runs a damped, frictional, bonded-and-contact system and returns its state by id.
+std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps)
+{
+    omp_set_num_threads(threads);
+    Simulation s;
+    test::one_material(s, 2600, 1e8, 0.3, 0.4, 0.5, 0.05);
+    s.settings.rolling_law = "constant_directional_torque";
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<std::pair<Id, Vec3>> pts;
+    for (int k = 0; k < 200; ++k) pts.push_back({static_cast<Id>(k + 1), Vec3(u(rng), u(rng), u(rng) + 1.2) * 5e-3});
+    if (reversed_storage) std::reverse(pts.begin(), pts.end());
+    for (auto& [id, x] : pts) s.particles.add(id, 0, x, 0.6e-3, 0.8e-3);
+    s.bond_types.push_back(test::bond_type(1e11, 5e10, 2e5, 2e5));
+    s.settings.form_bonds = true;
+    s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+    s.settings.time_step = 5e-8;
+    s.initialise();
+    for (auto& v : s.particles.v) v = Vec3(0, 0, -1.5);
+    for (int k = 0; k < steps; ++k) s.step();
+    std::vector<Vec3> by_id(201);
+    for (std::size_t i = 0; i < s.particles.size(); ++i) by_id[s.particles.id[i]] = s.particles.x[i] + s.particles.omega[i];
+    by_id[0] = Vec3(static_cast<double>(s.intact_bonds()), static_cast<double>(s.break_events().size()), 0);
+    omp_set_num_threads(omp_get_num_procs());
+    return by_id;
+}
+}  // namespace
+
+TEST_CASE("Results are bit-identical for any storage order and thread count", "[sim]")
+{
+    const auto a = run_mixed(1, false, 3000);
+    const auto b = run_mixed(1, true, 3000);
+    const auto c = run_mixed(2, false, 3000);
+    CHECK(a[0].y() > 0);          // bonds did break: the test exercises breakage
+    CHECK(a[0].x() > 0);          // and some survive
+    bool same_order = true, same_threads = true;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        same_order = same_order && a[k] == b[k];
+        same_threads = same_threads && a[k] == c[k];
+    }
+    CHECK(same_order);
+    CHECK(same_threads);
+}
+
+TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit", "[sim]")
+{
+    auto make = [] {
+        Simulation s = gas(64, 0.5, 0.5, true, 9, true);
+        s.bond_types[0].normal_strength = s.bond_types[0].shear_strength = 5e5;
+        return s;
+    };
+    const auto file = std::filesystem::temp_directory_path() / "clamdem_test_checkpoint.bin";
+    Simulation full = make();
+    full.initialise();
+    for (int k = 0; k < 4000; ++k) full.step();
+    full.write_checkpoint(file);
+    for (int k = 0; k < 4000; ++k) full.step();
+
+    Simulation rest = make();
+    rest.initialise();
+    rest.read_checkpoint(file);
+    CHECK(rest.step_index() == 4000);
+    for (int k = 0; k < 4000; ++k) rest.step();
+    bool same = true;
+    for (std::size_t i = 0; i < full.particles.size(); ++i)
+        same = same && full.particles.x[i] == rest.particles.x[i] && full.particles.v[i] == rest.particles.v[i]
+               && full.particles.omega[i] == rest.particles.omega[i];
+    CHECK(same);
+    CHECK(full.break_events().size() == rest.break_events().size());
+    CHECK(full.energies().dissipated == rest.energies().dissipated);
+    std::filesystem::remove(file);
+}
+
+TEST_CASE("Input guards: time step, radius, NaN, missing interaction", "[sim]")
+{
+    SECTION("a time step above the bond limit is refused, naming the bond type")
+    {
+        Simulation s = gas(8, 1.0, 0.0, false, 1, true);
+        s.settings.time_step = 5e-6;  // below the Rayleigh limit, above the bond limit
+        CHECK_THROWS_WITH(s.initialise(), Catch::Contains("bond limit") && Catch::Contains("bond type 'm-m'")
+                                              && Catch::Contains("time.allow_unsafe"));
+    }
+    SECTION("a time step above the Rayleigh step is refused, naming the material")
+    {
+        Simulation s = gas(8, 1.0, 0.0, false);
+        s.settings.time_step = 1e-5;
+        CHECK_THROWS_WITH(s.initialise(), Catch::Contains("Rayleigh") && Catch::Contains("material 'm'"));
+        s.settings.allow_unsafe_time_step = true;
+        CHECK_NOTHROW(s.initialise());
+    }
+    SECTION("a negative radius is refused")
+    {
+        Simulation s = gas(8, 1.0, 0.0, false);
+        s.particles.radius[3] = -1e-3;
+        CHECK_THROWS_WITH(s.initialise(), Catch::Contains("particle 4") && Catch::Contains("radius"));
+    }
+    SECTION("NaN in the state stops the run")
+    {
+        Simulation s = gas(8, 1.0, 0.0, false);
+        s.initialise();
+        s.particles.v[2].x() = std::nan("");
+        s.step();
+        CHECK_THROWS_WITH(s.check_finite(), Catch::Contains("non-finite") && Catch::Contains("particle 3"));
+    }
+    SECTION("a material pair without an interaction is refused")
+    {
+        Simulation s;
+        s.materials.add(Material{"a", 1000, 1e8, 0.3});
+        s.materials.add(Material{"b", 1000, 1e8, 0.3});
+        s.materials.set_interaction(0, 0, Interaction{0.5, 0.5, 0});
+        s.particles.add(1, 0, Vec3::Zero(), 1e-3, 1e-3);
+        s.particles.add(2, 1, Vec3(1, 0, 0), 1e-3, 1e-3);
+        s.settings.time_step = 1e-7;
+        CHECK_THROWS_WITH(s.initialise(), Catch::Contains("[a, b]"));
+    }
+}

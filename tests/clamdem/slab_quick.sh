@@ -1,0 +1,37 @@
+#!/bin/bash
+# clamfoam integration test: tutorials/clamdem/dualLayerSlabDrop in quick
+# mode (0.05 ms, through the first impact), checked against stored values.
+#   - particle and bond counts of the generated dual-layer slab (exact);
+#   - the peak plate force (regression value, 2 %);
+#   - energy accounting: dissipated energy >= 0 and below the initial
+#     kinetic energy of the fall (0.5 m v^2 of the slab);
+#   - ParaView series and checkpoint written.
+cd "${0%/*}" || exit 1
+repo=$(cd ../.. && pwd -P)
+# shellcheck source=../../etc/bashrc
+. "$repo/etc/bashrc" || exit 1
+run=$PWD/run/slab
+rm -rf "$run" && mkdir -p "$run"
+cp "$repo/tutorials/clamdem/dualLayerSlabDrop/case.yaml" "$run/" || exit 1
+clamdem run "$run/case.yaml" --end 5.0e-5 --output "$run/quick" > "$run/log" 2>&1 || { cat "$run/log"; echo "FAIL: clamdem run"; exit 1; }
+s=$run/quick/summary.json
+num() { sed -n "s/^ *\"$1\": \([-0-9.eE+]*\),*$/\1/p" "$s" | head -1; }
+fail=0
+check() {  # check NAME GOT EXPECTED REL_TOL
+    if awk -v g="$2" -v e="$3" -v t="$4" 'BEGIN{d=g-e; if(d<0)d=-d; exit !(d<=t*(e<0?-e:e))}'; then
+        echo "ok   $1 = $2 (expected $3 +- $4 rel)"
+    else
+        echo "FAIL $1 = $2 (expected $3 +- $4 rel)"; fail=1
+    fi
+}
+check particles "$(num particles)" 788 0
+check bonds "$(num bonds)" 2044 0
+check peak_wall_force_N "$(num peak_wall_force_N)" 483.42 0.02
+diss=$(num dissipated_J)
+# 788 particles: 200 shell (r 0.6 mm) + 588 flesh (r 0.4 mm) at 5.05 m/s.
+ke0=$(awk 'BEGIN{pi=3.141592653589793; m=200*2600*4/3*pi*0.6e-3^3+588*1050*4/3*pi*0.4e-3^3; print 0.5*m*5.05^2}')
+if awk -v d="$diss" -v k="$ke0" 'BEGIN{exit !(d>=0 && d<k)}'; then echo "ok   dissipated $diss J in [0, $ke0)"; else echo "FAIL dissipated $diss J not in [0, $ke0)"; fail=1; fi
+for f in particles.pvd bonds.pvd series.csv checkpoint.bin resolved.yaml; do
+    [ -s "$run/quick/$f" ] || { echo "FAIL missing $f"; fail=1; }
+done
+exit $fail
