@@ -37,8 +37,9 @@
 #   --repeat R  run each tool R times per case and thread count and keep the
 #               fastest run of each (default 1; use 3 or more on a shared machine)
 #   --keep      keep the work folder (inputs and logs)
-# clamdem is taken from $CLAMDEM, else $CLAMFOAM_DIR/build/dem/bin/clamdem,
-# else clamdem on PATH.
+# clamdem is taken from $CLAMDEM, else $CLAMFOAM_DIR/build/dem/bin/clamdem
+# (CLAMFOAM_DIR defaults to the checkout this script lies in), else clamdem
+# on PATH.
 set -euo pipefail
 
 steps=2000
@@ -55,7 +56,7 @@ while [[ $# -gt 0 ]]; do
         --quick) steps=200; shift ;;
         --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
         --keep) keep=1; shift ;;
-        -h|--help) sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,42p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1' (see --help)" ;;
     esac
 done
@@ -103,6 +104,7 @@ if [[ $lmp_par == mpi ]]; then
 fi
 
 # --- clamdem ---------------------------------------------------------------
+CLAMFOAM_DIR=${CLAMFOAM_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}
 if [[ -n "${CLAMDEM:-}" ]]; then
     CLAMDEM_EXE="$CLAMDEM"
 elif [[ -n "${CLAMFOAM_DIR:-}" && -x "$CLAMFOAM_DIR/build/dem/bin/clamdem" ]]; then
