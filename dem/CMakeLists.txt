@@ -29,6 +29,9 @@ target_compile_options(clamdem PRIVATE ${CLAMDEM_WARNINGS})
 # Bit-reproducible physics: no fused multiply-add contraction differences
 # between code paths, no fast-math.
 target_compile_options(clamdem PUBLIC -ffp-contract=off)
+# Calls inside the shared library bind locally (no PLT), so the force kernels
+# inline across functions.
+target_compile_options(clamdem PRIVATE -fno-semantic-interposition)
 
 # --- the command-line tool -------------------------------------------------
 file(GLOB CLAMDEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/clamdem/*.cpp)
@@ -49,7 +52,10 @@ if(CLAMDEM_TESTS)
     target_compile_options(clamdem_tests PRIVATE ${CLAMDEM_WARNINGS})
     target_compile_definitions(clamdem_tests PRIVATE
         CLAMDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
-        CLAMDEM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/reference")
+        CLAMDEM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/reference"
+        CLAMDEM_EXE="$<TARGET_FILE:clamdem_exe>")
+    # Some tests run the clamdem tool itself.
+    add_dependencies(clamdem_tests clamdem_exe)
     # One CTest entry per Catch2 test case, so a failure names its test.
     catch_discover_tests(clamdem_tests TEST_PREFIX "dem." WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()

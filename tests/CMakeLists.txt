@@ -3,9 +3,23 @@
 #     cmake -S tests -B build/tests && ctest --test-dir build/tests
 # The scripts source etc/bashrc themselves; the solvers must be built.
 cmake_minimum_required(VERSION 3.16)
-project(clamfoam_integration NONE)
+project(clamfoam_integration LANGUAGES CXX)
 
 enable_testing()
+
+# The surface-load mapping of the coupling library, without OpenFOAM:
+# conservation of force and moment, the nearest-particle locator against
+# brute force, and known pressure loads (uniform, linear).
+add_executable(test_surface_load_map
+    coupling/test_surface_load_map.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/../src/demCoupling/bridge/surface_load_map.cpp)
+target_include_directories(test_surface_load_map PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/../src/demCoupling/bridge)
+set_target_properties(test_surface_load_map PROPERTIES
+    CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_surface_load_map PRIVATE -Wall -Wextra)
+add_test(NAME coupling.surfaceLoadMap COMMAND test_surface_load_map)
+set_tests_properties(coupling.surfaceLoadMap PROPERTIES TIMEOUT 60)
 
 add_test(NAME openfoam.channelRKE
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/run_channel.sh
@@ -16,3 +30,17 @@ add_test(NAME clamdem.dualLayerSlabDrop.quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/slab_quick.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(clamdem.dualLayerSlabDrop.quick PROPERTIES TIMEOUT 600)
+
+# The jet tutorial in quick mode (11 coupled steps): mapping conservation,
+# serial vs 2 ranks (clam load 1e-6, same broken bonds), DEM restart.
+add_test(NAME openfoam.clamJet.quick
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/run_clamJet.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(openfoam.clamJet.quick PROPERTIES TIMEOUT 600)
+
+# The clam builder and the drop test from the command line (coarse clam,
+# 130 cm): density and overlap targets, impulse and momentum balance.
+add_test(NAME clamdem.clamDrop.quick
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/clam_drop_quick.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(clamdem.clamDrop.quick PROPERTIES TIMEOUT 600)

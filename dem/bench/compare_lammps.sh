@@ -34,8 +34,11 @@
 #
 # usage: compare_lammps.sh [--steps N] [--threads LIST] [--case a|b|ab] [--quick]
 #                          [--repeat R] [--keep]
-#   --repeat R  run each tool R times per case and thread count and keep the
-#               fastest run of each (default 1; use 3 or more on a shared machine)
+#   --repeat R  run each tool R times per case and thread count, alternating
+#               the tools (default 1; use 5 or more on a shared machine). The
+#               key=value line gives the median wall time of each tool and
+#               ratio= from the medians; *_best_s and ratio_best= use the
+#               fastest run of each.
 #   --keep      keep the work folder (inputs and logs)
 # clamdem is taken from $CLAMDEM, else $CLAMFOAM_DIR/build/dem/bin/clamdem
 # (CLAMFOAM_DIR defaults to the checkout this script lies in), else clamdem
@@ -56,7 +59,7 @@ while [[ $# -gt 0 ]]; do
         --quick) steps=200; shift ;;
         --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
         --keep) keep=1; shift ;;
-        -h|--help) sed -n '2,42p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,45p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1' (see --help)" ;;
     esac
 done
@@ -183,6 +186,10 @@ run_lammps() {  # $1 case, $2 threads, $3 log
     fi
 }
 
+median() {  # median of the arguments (mean of the middle two for an even count)
+    printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END{if (NR % 2) print a[(NR+1)/2]; else printf "%.6g\n", (a[NR/2]+a[NR/2+1])/2}'
+}
+
 kv() {  # value of key $1 in the line $2
     sed -n "s/.*\\b$1=\\([^ ]*\\).*/\\1/p" <<<"$2"
 }
@@ -190,7 +197,7 @@ kv() {  # value of key $1 in the line $2
 echo "clamdem: $CLAMDEM_EXE"
 echo "lammps:  $LMP, $lmp_version, parallel: $([[ $lmp_par == omp ]] && echo "OPENMP package (-sf omp -pk omp N)" || echo "MPI ranks (mpirun -np N), no OPENMP package")"
 echo "machine: $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
-echo "steps:   $steps, best of $repeat run(s) per tool"
+echo "steps:   $steps, $repeat run(s) per tool, alternating; medians and best"
 echo "date:    $(date -u '+%Y-%m-%d %H:%M UTC'), load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 summary=()
@@ -199,7 +206,8 @@ for c in $(grep -o . <<<"$cases"); do
     for n in "${thread_list[@]}"; do
         echo
         echo "== case $c, $n thread(s)/rank(s)"
-        cline="" clog=""
+        cline="" clog="" loop="" llog="" lwall=""
+        cwalls=() lwalls=()
         for ((r = 1; r <= repeat; ++r)); do
             log="$work/clamdem.$c.$n.$r.log"
             if ! OMP_NUM_THREADS=$n "$CLAMDEM_EXE" bench --case "$c" --threads "$n" --steps "$steps" >"$log" 2>&1; then
@@ -209,18 +217,10 @@ for c in $(grep -o . <<<"$cases"); do
             fi
             l=$(grep "^case=$c threads=$n " "$log" | tail -1)
             [[ -n $l ]] || { echo "compare_lammps.sh: no key=value line in clamdem's output:" >&2; cat "$log" >&2; exit 1; }
-            [[ $repeat -gt 1 ]] && echo "  clamdem run $r: wall_s=$(kv wall_s "$l")"
+            cwalls+=("$(kv wall_s "$l")")
             if [[ -z $cline ]] || awk -v x="$(kv wall_s "$l")" -v y="$(kv wall_s "$cline")" 'BEGIN{exit !(x < y)}'; then
                 cline=$l clog=$log
             fi
-        done
-        grep -E "stepping:|bonds:|sanity:" "$clog" | sed 's/^ */  clamdem /'
-        cps=$(kv particle_steps_per_s "$cline")
-        cbps=$(kv bond_updates_per_s "$cline")
-        cwall=$(kv wall_s "$cline")
-
-        loop="" llog="" lwall=""
-        for ((r = 1; r <= repeat; ++r)); do
             log="$work/lammps.$c.$n.$r.log"
             if ! run_lammps "$c" "$n" "$log"; then
                 echo "compare_lammps.sh: LAMMPS failed:" >&2
@@ -230,11 +230,20 @@ for c in $(grep -o . <<<"$cases"); do
             l=$(grep -m1 "^Loop time of" "$log") || { echo "compare_lammps.sh: no 'Loop time' in LAMMPS output:" >&2; tail -30 "$log" >&2; exit 1; }
             # Loop time of X on N procs for S steps with A atoms
             read -r w p st at < <(sed -E 's/^Loop time of ([^ ]+) on ([0-9]+) procs for ([0-9]+) steps with ([0-9]+) atoms.*/\1 \2 \3 \4/' <<<"$l")
-            [[ $repeat -gt 1 ]] && echo "  lammps  run $r: loop time $w s"
+            lwalls+=("$w")
+            [[ $repeat -gt 1 ]] && echo "  run $r: clamdem wall_s=${cwalls[-1]}  lammps loop time $w s  (load $(cut -d' ' -f1 /proc/loadavg))"
             if [[ -z $lwall ]] || awk -v x="$w" -v y="$lwall" 'BEGIN{exit !(x < y)}'; then
                 loop=$l llog=$log lwall=$w lprocs=$p lsteps=$st latoms=$at
             fi
         done
+        grep -E "stepping:|bonds:|sanity:" "$clog" | sed 's/^ */  clamdem /'
+        cbest=$(kv wall_s "$cline")
+        cmed=$(median "${cwalls[@]}")
+        lmed=$(median "${lwalls[@]}")
+        cps=$(awk -v a="$(kv particles "$cline")" -v s="$steps" -v t="$cmed" 'BEGIN{printf "%.3e", a*s/t}')
+        cbps=""
+        [[ $c == b ]] && cbps=$(awk -v b="$(kv bonds "$cline")" -v s="$steps" -v t="$cmed" 'BEGIN{printf "%.3e", b*s/t}')
+        cwall=$cmed
         [[ $latoms -eq 20000 ]] || { echo "compare_lammps.sh: LAMMPS has $latoms atoms, not 20000" >&2; exit 1; }
         lbonds=0
         [[ $c == b ]] && lbonds=$(sed -n 's/^Added \([0-9]*\) bonds.*/\1/p' "$llog" | head -1)
@@ -242,14 +251,15 @@ for c in $(grep -o . <<<"$cases"); do
         # Last thermo line (step atoms ke zmin [bonds]) as a sanity check.
         last=$(awk '/^ *Step /{t=1; next} /^Loop time/{t=0} t && $1 ~ /^[0-9]+$/ {l=$0} END{print l}' "$llog")
         echo "  lammps  last thermo (step atoms ke zmin$([[ $c == b ]] && echo " bonds")): $last"
-        lps=$(awk -v a="$latoms" -v s="$lsteps" -v t="$lwall" 'BEGIN{printf "%.3e", a*s/t}')
-        ratio=$(awk -v x="$cps" -v y="$lps" 'BEGIN{printf "%.3f", x/y}')
-        line="case=$c threads=$n steps=$steps clamdem_wall_s=$cwall clamdem_particle_steps_per_s=$cps lammps_wall_s=$lwall lammps_procs=$lprocs lammps_parallel=$lmp_par lammps_particle_steps_per_s=$lps"
+        lps=$(awk -v a="$latoms" -v s="$lsteps" -v t="$lmed" 'BEGIN{printf "%.3e", a*s/t}')
+        ratio=$(awk -v x="$lmed" -v y="$cmed" 'BEGIN{printf "%.3f", x/y}')
+        ratio_best=$(awk -v x="$lwall" -v y="$cbest" 'BEGIN{printf "%.3f", x/y}')
+        line="case=$c threads=$n steps=$steps repeat=$repeat clamdem_wall_s=$cwall clamdem_best_s=$cbest clamdem_particle_steps_per_s=$cps lammps_wall_s=$lmed lammps_best_s=$lwall lammps_procs=$lprocs lammps_parallel=$lmp_par lammps_particle_steps_per_s=$lps"
         if [[ $c == b ]]; then
-            lbps=$(awk -v b="$lbonds" -v s="$lsteps" -v t="$lwall" 'BEGIN{printf "%.3e", b*s/t}')
+            lbps=$(awk -v b="$lbonds" -v s="$lsteps" -v t="$lmed" 'BEGIN{printf "%.3e", b*s/t}')
             line+=" clamdem_bond_updates_per_s=$cbps lammps_bonds=$lbonds lammps_bond_updates_per_s=$lbps"
         fi
-        line+=" ratio=$ratio"
+        line+=" ratio=$ratio ratio_best=$ratio_best"
         summary+=("$line")
     done
 done

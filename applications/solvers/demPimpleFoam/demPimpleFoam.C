@@ -34,13 +34,21 @@ Group
 
 Description
     Transient solver for incompressible, turbulent flow of Newtonian fluids
-    on a moving mesh, to be coupled to clamfoam's discrete element model.
+    on a moving mesh, coupled to clamfoam's bonded-particle discrete element
+    model (DEM).
 
-    Derived from pimpleFoam of OpenFOAM v1912: for now its equations, in
-    UEqn.H and pEqn.H, are pimpleFoam's unchanged, and the turbulence model
-    is read from constant/turbulenceProperties in the same way. The DEM
-    coupling (void fraction and fluid-particle momentum exchange through
-    clamfoam's coupling library) comes later.
+    Derived from pimpleFoam of OpenFOAM v1912: its equations, in UEqn.H and
+    pEqn.H, are pimpleFoam's unchanged, and the turbulence model is read
+    from constant/turbulenceProperties in the same way. The coupling is one
+    object of clamfoam's library libdemCoupling (Foam::demCoupling),
+    configured by constant/demCouplingProperties:
+    - once per time step, after the PIMPLE loop, it maps the fluid loads to
+      the DEM particles (mode \c surface: pressure and wall shear on the
+      clam's wall patch, to its surface shell particles) and advances the
+      DEM by whole substeps to the new fluid time;
+    - at write times it writes the DEM (ParaView series and checkpoint).
+    Without constant/demCouplingProperties, or with \c active \c false,
+    the solver is pimpleFoam.
 
     \heading Solver details
     The solver uses the PIMPLE (merged PISO-SIMPLE) algorithm to solve the
@@ -89,6 +97,7 @@ Note
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
 #include "fvOptions.H"
+#include "demCoupling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -97,8 +106,8 @@ int main(int argc, char *argv[])
     argList::addNote
     (
         "Transient solver for incompressible, turbulent flow"
-        " of Newtonian fluids on a moving mesh (pimpleFoam; DEM coupling"
-        " to come)."
+        " of Newtonian fluids on a moving mesh (pimpleFoam), coupled to"
+        " clamfoam's DEM through constant/demCouplingProperties."
     );
 
     #include "postProcess.H"
@@ -115,6 +124,8 @@ int main(int argc, char *argv[])
     #include "setInitialDeltaT.H"
 
     turbulence->validate();
+
+    demCoupling coupling(mesh);
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -176,10 +187,15 @@ int main(int argc, char *argv[])
             }
         }
 
+        coupling.update();
+
         runTime.write();
+        coupling.write();
 
         runTime.printExecutionTime(Info);
     }
+
+    coupling.report();
 
     Info<< "End\n" << endl;
 

@@ -13,7 +13,10 @@ void usage(std::ostream& o)
     o << "usage: clamdem <command> [args]\n"
          "commands:\n"
          "  run CASE.yaml     run a DEM case (results next to it, see --help)\n"
-         "  bench [--quick]   the standard throughput benchmark (prints figures)\n";
+         "  bench [--quick]   the standard throughput benchmark (prints figures)\n"
+         "  build CLAM.yaml   build a dual-layer clam model\n"
+         "  drop DROP.yaml    drop test of a clam model onto a plate\n"
+         "  calibrate STUDY.yaml  design of experiments and response-surface calibration\n";
 }
 }  // namespace
 
@@ -26,6 +29,9 @@ int main(int argc, char** argv)
     try {
         if (!std::strcmp(argv[1], "run")) return clamdem::cmd_run(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "bench")) return clamdem::cmd_bench(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "build")) return clamdem::cmd_build(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "drop")) return clamdem::cmd_drop(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "calibrate")) return clamdem::cmd_calibrate(argc - 1, argv + 1);
     } catch (const dem::InputError& e) {
         std::cerr << "clamdem: input error: " << e.what() << "\n";
         return 3;

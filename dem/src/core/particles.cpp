@@ -9,6 +9,7 @@ Index ParticleStore::add(Id gid, int mat, const Vec3& pos, double r, double rc)
     id.push_back(gid);
     material.push_back(mat);
     region.push_back(-1);
+    body.push_back(0);
     fixed.push_back(0);
     radius.push_back(r);
     contact_radius.push_back(rc);
@@ -37,7 +38,7 @@ void ParticleStore::finalise(const MaterialTable& materials)
 
 void ParticleStore::reserve(std::size_t n)
 {
-    id.reserve(n); material.reserve(n); region.reserve(n); fixed.reserve(n);
+    id.reserve(n); material.reserve(n); region.reserve(n); body.reserve(n); fixed.reserve(n);
     radius.reserve(n); contact_radius.reserve(n); mass.reserve(n); inertia.reserve(n);
     x.reserve(n); v.reserve(n); omega.reserve(n); q.reserve(n); f.reserve(n);
     torque.reserve(n); f_ext.reserve(n); t_ext.reserve(n); broken_bonds.reserve(n);

@@ -141,6 +141,12 @@ void read_particles_file(const Ctx& c, const std::filesystem::path& file, double
         if (col.count("vx")) sim.particles.v[i] = Vec3(num("vx"), num("vy"), num("vz"));
         if (col.count("region")) sim.particles.region[i] = static_cast<int>(num("region"));
         if (col.count("fixed")) sim.particles.fixed[i] = num("fixed") != 0.0;
+        if (col.count("body")) {
+            const double b = num("body");
+            if (!(b >= 0 && b <= 1e9 && b == std::floor(b)))
+                throw InputError(here + ": column 'body' must be a whole number in [0, 1e9], got " + row.at(col.at("body")));
+            sim.particles.body[i] = static_cast<int>(b);
+        }
     }
 }
 
@@ -240,7 +246,7 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
             for (Id id : sim.particles.id) next = std::max(next, id + 1);
             for (std::size_t k = 0; k < bl.node.size(); ++k) {
                 const Ctx c = bl.item(k);
-                c.keys({"material", "radius", "spacing", "origin", "counts", "velocity", "region"});
+                c.keys({"material", "radius", "spacing", "origin", "counts", "velocity", "region", "body"});
                 const int mat = sim.materials.require(required(c, "material").str(), c.where());
                 const double r = required(c, "radius").num(0, 10, true);
                 const double a = required(c, "spacing").num(0, 100, true);
@@ -248,12 +254,19 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
                 const Vec3 n = required(c, "counts").vec3();
                 const Vec3 v = c.has("velocity") ? c.child("velocity").vec3() : Vec3::Zero();
                 const int region = c.has("region") ? static_cast<int>(c.child("region").num(-1, 1e6)) : -1;
+                int body = 0;
+                if (c.has("body")) {
+                    const double b = c.child("body").num(0, 1e9);
+                    if (b != std::floor(b)) c.child("body").fail("expected a whole number");
+                    body = static_cast<int>(b);
+                }
                 for (int iz = 0; iz < static_cast<int>(n.z()); ++iz)
                     for (int iy = 0; iy < static_cast<int>(n.y()); ++iy)
                         for (int ix = 0; ix < static_cast<int>(n.x()); ++ix) {
                             const Index i = sim.particles.add(next++, mat, o + a * Vec3(ix, iy, iz), r, rcf * r);
                             sim.particles.v[i] = v;
                             sim.particles.region[i] = region;
+                            sim.particles.body[i] = body;
                         }
             }
         }

@@ -1,9 +1,9 @@
 // Checkpoint and restart of a Simulation: the full dynamic state in a
 // versioned little-endian binary file, written atomically.
 //
-// What is stored: time, step, the particle state, every bond with its
-// history, the contact pairs in touch with their histories (keyed by global
-// ids), the plane and mesh contact histories, the energy accounts and the
+// What is stored: time, step, the particle state (with the body tags),
+// every bond with its history, the contact pairs in touch with their
+// histories (keyed by global ids), the plane and mesh contact histories, the energy accounts and the
 // break events. The neighbour lists are rebuilt on restart; since forces are
 // gathered in global-id order and only touching pairs contribute, the
 // continued run is bit-identical to an uninterrupted one (same thread count
@@ -20,7 +20,8 @@ namespace dem {
 
 namespace {
 
-constexpr char magic[8] = {'C', 'L', 'A', 'M', 'D', 'E', 'M', '1'};
+// Version 2 added the body tags.
+constexpr char magic[8] = {'C', 'L', 'A', 'M', 'D', 'E', 'M', '2'};
 
 struct Out {
     std::ostringstream s;
@@ -96,6 +97,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const
     o.varr(p.t_ext);
     o.arr(p.broken_bonds);
     o.arr(p.fixed);
+    o.arr(p.body);
     // Bonds, with ids (storage indices are not part of the state).
     o.put<std::uint64_t>(bonds.size());
     for (std::size_t k = 0; k < bonds.size(); ++k) {
@@ -160,7 +162,10 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     buf << f.rdbuf();
     In in{std::istringstream(buf.str()), file.string()};
     char m[8];
-    if (!in.s.read(m, 8) || std::memcmp(m, magic, 8) != 0)
+    if (in.s.read(m, 8) && std::memcmp(m, magic, 7) == 0 && m[7] != magic[7])
+        throw InputError(file.string() + ": checkpoint format version " + std::string(1, m[7]) + ", this clamdem reads version "
+                         + std::string(1, magic[7]) + "; rerun from the start");
+    if (!in.s || std::memcmp(m, magic, 8) != 0)
         throw InputError(file.string() + ": not a clamdem checkpoint (bad magic)");
     time_ = in.get<double>();
     step_ = in.get<long>();
@@ -186,6 +191,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     in.varr(p.t_ext, n, "external torques");
     in.arr(p.broken_bonds, n, "broken-bond counts");
     in.arr(p.fixed, n, "fixed flags");
+    in.arr(p.body, n, "body tags");
     std::map<Id, Index> index;
     for (std::size_t i = 0; i < n; ++i) index[p.id[i]] = static_cast<Index>(i);
     auto idx = [&](Id gid) {
@@ -212,7 +218,13 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
         bonds.utilisation[k] = in.get<double>();
     }
     index_bonds();
-    // Contact histories: rebuild the list, then place the stored histories.
+    // Contact histories: rebuild the lists from scratch (nothing carried over
+    // from the model's own first evaluation), then place the stored histories.
+    pairs_.clear();
+    pair_xi_.clear();
+    pair_mr_.clear();
+    pair_touch_.clear();
+    for (auto& mc : mesh_cand_) mc = MeshCandidates{};
     rebuild_lists();
     std::map<std::pair<Id, Id>, std::size_t> where;
     for (std::size_t k = 0; k < pairs_.size(); ++k) where[{p.id[pairs_[k].i], p.id[pairs_[k].j]}] = k;
@@ -226,6 +238,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
                              + " is not within the neighbour search");
         pair_xi_[it->second] = xi;
         pair_mr_[it->second] = mr;
+        pair_touch_[it->second] = 1;  // so that the history is cleared if the pair has parted
     }
     in.varr(plane_xi_, n * planes.size(), "plane histories");
     in.varr(plane_mr_, n * planes.size(), "plane rolling histories");

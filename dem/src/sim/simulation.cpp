@@ -3,6 +3,7 @@
 #include "dem/contact/hertz_mindlin.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -21,18 +22,6 @@ std::string fmt(double v)
     s.precision(4);
     s << v;
     return s.str();
-}
-
-// Blocked, thread-count-independent sum of per-particle wall loads.
-WallLoad sum_wall(const std::vector<Vec3>& f, const std::vector<Vec3>& t, std::size_t n,
-                  std::size_t nw, std::size_t w)
-{
-    WallLoad out;
-    for (std::size_t i = 0; i < n; ++i) {
-        out.force += f[i * nw + w];
-        out.torque += t[i * nw + w];
-    }
-    return out;
 }
 
 }  // namespace
@@ -59,6 +48,8 @@ void Simulation::initialise()
 {
     const std::size_t n = particles.size();
     if (materials.size() == 0) throw InputError("no materials are defined");
+    if (particles.body.size() != n || particles.region.size() != n || particles.fixed.size() != n)
+        throw InputError("particle store: the body, region and fixed arrays must have one entry per particle (use ParticleStore::add)");
     for (std::size_t i = 0; i < n; ++i) {
         const std::string who = "particle " + std::to_string(particles.id[i]);
         if (!(particles.radius[i] > 0.0) || !std::isfinite(particles.radius[i]))
@@ -93,6 +84,12 @@ void Simulation::initialise()
     }
     materials.finalise(settings.edem_damping);
     particles.finalise(materials);
+    inv_mass_.resize(n);
+    inv_inertia_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        inv_mass_[i] = 1.0 / particles.mass[i];
+        inv_inertia_[i] = 1.0 / particles.inertia[i];
+    }
     rolling_ = make_rolling_law(settings.rolling_law, settings.rolling_coeffs, "contact.rolling");
     if (settings.skin <= 0.0) {
         double rmax = 0.0;
@@ -104,16 +101,20 @@ void Simulation::initialise()
     plane_xi_.assign(n * planes.size(), Vec3::Zero());
     plane_mr_.assign(n * planes.size(), Vec3::Zero());
     mesh_cand_.assign(meshes.size(), MeshCandidates{});
+    mesh_extent_.assign(meshes.size(), 0.0);
+    for (std::size_t m = 0; m < meshes.size(); ++m)
+        for (const auto& v : meshes[m].vertices0)
+            mesh_extent_[m] = std::max(mesh_extent_[m], (v - meshes[m].centre0).norm());
     const std::size_t nw = planes.size() + meshes.size();
-    pw_force_.assign(n * nw, Vec3::Zero());
-    pw_torque_.assign(n * nw, Vec3::Zero());
-    wall_energy_.assign(n, 0.0);
+    const std::size_t nblocks = (n + block_ - 1) / block_;
+    block_wall_.assign(nblocks * nw, WallLoad{});
+    block_work_.assign(nblocks, 0.0);
     wall_loads_.assign(nw, WallLoad{});
     initialised_ = true;
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
     check_time_step();
     rebuild_lists();
-    compute_forces();
+    compute_forces(false);
     check_finite();
     mech0_ = mechanical_energy();
 }
@@ -129,6 +130,7 @@ std::size_t Simulation::create_bonds()
         existing.insert({particles.id[bonds.a[k]], particles.id[bonds.b[k]]});
     std::size_t made = 0;
     for (const Pair& p : cand) {
+        if (particles.body[p.i] != particles.body[p.j]) continue;
         const int t = bond_type_of(particles.material[p.i], particles.material[p.j]);
         if (t < 0) continue;
         if (existing.count({particles.id[p.i], particles.id[p.j]})) continue;
@@ -224,7 +226,6 @@ TimeStepReport Simulation::time_step_report() const
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (kt[i] <= 0.0) continue;
-        const std::string who = " (particle " + std::to_string(particles.id[i]) + ", " + std::to_string(0) + ")";
         const double dtt = 2.0 * std::sqrt(particles.mass[i] / kt[i]);
         const double dtr = 2.0 * std::sqrt(particles.inertia[i] / kr[i]);
         const std::string by = "bond type '" + bond_types[stiffest[i]].name + "' at particle "
@@ -238,7 +239,6 @@ TimeStepReport Simulation::time_step_report() const
             r.bond_rotational.value = dtr;
             r.bond_rotational.set_by = by;
         }
-        (void)who;
     }
     r.safety_factor = settings.safety_factor;
     double m = r.rayleigh.value;
@@ -278,20 +278,32 @@ void Simulation::check_time_step() const
 void Simulation::rebuild_lists()
 {
     const std::size_t n = particles.size();
-    // Keep the old pairs and their history to carry it over.
-    std::vector<Pair> old_pairs;
+    // Keep the old pairs and their history to carry it over (the buffers
+    // swap, so a rebuild allocates nothing once they have grown).
+    std::vector<Pair>& old_pairs = prev_pairs_;
+    std::vector<Vec3>& old_xi = prev_xi_;
+    std::vector<Vec3>& old_mr = prev_mr_;
+    std::vector<std::uint8_t>& old_touch = prev_touch_;
     old_pairs.swap(pairs_);
-    std::vector<Vec3> old_xi, old_mr;
     old_xi.swap(pair_xi_);
     old_mr.swap(pair_mr_);
+    old_touch.swap(pair_touch_);
     cells_.find_pairs(particles.x, search_radius_, particles.id, settings.skin, pairs_);
     const std::size_t np = pairs_.size();
     pair_xi_.assign(np, Vec3::Zero());
     pair_mr_.assign(np, Vec3::Zero());
+    pair_touch_.assign(np, 0);
     pair_f_.resize(np);
     pair_ti_.resize(np);
     pair_tj_.resize(np);
-    pair_energy_.resize(np);
+    pair_cc_.resize(np);
+    for (std::size_t k = 0; k < np; ++k) {
+        const Index i = pairs_[k].i, j = pairs_[k].j;
+        const auto& p = particles;
+        pair_cc_[k] = contact_coeffs(materials.pair(p.material[i], p.material[j]),
+                                     p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                                     p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));
+    }
     {
         const auto& id = particles.id;
         std::size_t o = 0;
@@ -303,6 +315,7 @@ void Simulation::rebuild_lists()
                 if (oa == a && ob == b) {
                     pair_xi_[k] = old_xi[o];
                     pair_mr_[k] = old_mr[o];
+                    pair_touch_[k] = old_touch[o];
                 }
                 break;
             }
@@ -368,6 +381,7 @@ void Simulation::rebuild_lists()
         mc.tri.resize(now.size());
         mc.xi.resize(now.size());
         mc.mr.resize(now.size());
+        mc.delta.assign(now.size(), 0.0);
         for (std::size_t c = 0; c < now.size(); ++c) {
             ++mc.off[now[c].p + 1];
             mc.particle[c] = now[c].p;
@@ -381,7 +395,53 @@ void Simulation::rebuild_lists()
     tracker_.reset(particles.x);
 }
 
-void Simulation::compute_forces()
+namespace {
+
+// The rolling-law input of one contact: pair (i, j) or a wall (I_j, m_j
+// infinite: I_roll = I_i + m_i r_i^2, I_spin = I_i).
+inline RollingInput rolling_input(const Vec3& n, const Vec3& w_rel, const HertzMindlinResult& hm, double R_star,
+                                  double I_roll, double I_spin, double mu_r, double dt)
+{
+    RollingInput in;
+    in.n = n;
+    in.w_rel = w_rel;
+    in.F_n = hm.F_n;
+    in.S_n = hm.S_n;
+    in.R_star = R_star;
+    in.I_roll = I_roll;
+    in.I_spin = I_spin;
+    in.mu_r = mu_r;
+    in.dt = dt;
+    return in;
+}
+
+// The vertices of the feature a closest point lies on (-1: none), lower first.
+inline void feature_vertices(TriFeature f, const std::array<int, 3>& tri, int& va, int& vb)
+{
+    va = vb = -1;
+    switch (f) {
+    case TriFeature::edge01: va = tri[0]; vb = tri[1]; break;
+    case TriFeature::edge12: va = tri[1]; vb = tri[2]; break;
+    case TriFeature::edge20: va = tri[2]; vb = tri[0]; break;
+    case TriFeature::vertex0: va = tri[0]; break;
+    case TriFeature::vertex1: va = tri[1]; break;
+    case TriFeature::vertex2: va = tri[2]; break;
+    case TriFeature::face: break;
+    }
+    if (vb >= 0 && va > vb) std::swap(va, vb);
+}
+
+inline bool shares_vertex(const std::array<int, 3>& a, const std::array<int, 3>& b)
+{
+    for (int u : a)
+        for (int v : b)
+            if (u == v) return true;
+    return false;
+}
+
+}  // namespace
+
+void Simulation::compute_forces(bool kick)
 {
     ParticleStore& p = particles;
     const long np = static_cast<long>(pairs_.size());
@@ -392,241 +452,244 @@ void Simulation::compute_forces()
     for (long k = 0; k < np; ++k) {
         const Index i = pairs_[k].i, j = pairs_[k].j;
         const Vec3 d = p.x[j] - p.x[i];
-        const double dist = d.norm();
-        const double delta = p.radius[i] + p.radius[j] - dist;
-        if (!(delta > 0.0)) {
-            pair_f_[k].setZero();
-            pair_ti_[k].setZero();
-            pair_tj_[k].setZero();
-            pair_xi_[k].setZero();
-            pair_mr_[k].setZero();
-            pair_energy_[k] = 0.0;
+        const double rsum = p.radius[i] + p.radius[j];
+        const double dist2 = d.squaredNorm();
+        if (!(dist2 < rsum * rsum)) {
+            if (pair_touch_[k]) {
+                pair_touch_[k] = 0;
+                pair_xi_[k].setZero();
+                pair_mr_[k].setZero();
+            }
             continue;
         }
-        const Vec3 n = d / dist;
+        pair_touch_[k] = 1;
+        const double dist = std::sqrt(dist2);
+        const double delta = rsum - dist;
+        const Vec3 n = d * (1.0 / dist);
         const double ai = p.radius[i] - 0.5 * delta, aj = p.radius[j] - 0.5 * delta;
         const Vec3 v_rel = p.v[i] - p.v[j] + (ai * p.omega[i] + aj * p.omega[j]).cross(n);
-        const double R_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-        const double m_star = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-        const PairConstants& pc = materials.pair(p.material[i], p.material[j]);
-        const HertzMindlinResult hm = hertz_mindlin(pc, n, delta, v_rel, R_star, m_star, dt, pair_xi_[k]);
+        const HertzMindlinResult hm = hertz_mindlin(pair_cc_[k], n, delta, v_rel, dt, pair_xi_[k]);
         pair_f_[k] = -hm.F_n * n + hm.F_t;
         const Vec3 tt = n.cross(hm.F_t);
-        pair_ti_[k] = ai * tt;
-        pair_tj_[k] = aj * tt;
-        if (roll && pc.mu_r > 0.0) {
-            RollingInput in;
-            in.n = n;
-            in.w_rel = p.omega[i] - p.omega[j];
-            in.F_n = hm.F_n;
-            in.S_n = hm.S_n;
-            in.R_star = R_star;
-            const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-            const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
-            in.I_roll = Ii * Ij / (Ii + Ij);
-            in.I_spin = p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
-            in.mu_r = pc.mu_r;
-            in.dt = dt;
-            const Vec3 M = roll->torque(in, pair_mr_[k]);
-            pair_ti_[k] += M;
-            pair_tj_[k] -= M;
+        Vec3 ti = ai * tt, tj = aj * tt;
+        if (roll) {
+            const PairConstants& pc = materials.pair(p.material[i], p.material[j]);
+            if (pc.mu_r > 0.0) {
+                const double R_star = p.radius[i] * p.radius[j] / rsum;
+                const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+                const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
+                const Vec3 M = roll->torque(rolling_input(n, p.omega[i] - p.omega[j], hm, R_star, Ii * Ij / (Ii + Ij),
+                                                          p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]),
+                                                          pc.mu_r, dt),
+                                            pair_mr_[k]);
+                ti += M;
+                tj -= M;
+            }
         }
-        const double S_t = 8.0 * pc.G_star * std::sqrt(R_star * delta);
-        pair_energy_[k] = 0.4 * hm.k_n * delta * delta * std::sqrt(delta) + 0.5 * S_t * pair_xi_[k].squaredNorm();
+        pair_ti_[k] = ti;
+        pair_tj_[k] = tj;
     }
 
     const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options);
 
-    const long n = static_cast<long>(p.size());
+    const std::size_t n = p.size();
     const std::size_t npl = planes.size(), nw = npl + meshes.size();
     const Vec3 g = settings.gravity;
     const double t_now = time_;
+    const double h = 0.5 * dt;
+    const long nblocks = static_cast<long>((n + block_ - 1) / block_);
+    const bool has_bonds = !bgather_off_.empty();
+
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        Vec3 f = p.mass[i] * g + p.f_ext[i];
-        Vec3 t = p.t_ext[i];
-        for (int e = pgather_off_[i]; e < pgather_off_[i + 1]; ++e) {
-            const int k = pgather_[e] >> 1;
-            if (pgather_[e] & 1) {
-                f -= pair_f_[k];
-                t += pair_tj_[k];
-            } else {
-                f += pair_f_[k];
-                t += pair_ti_[k];
-            }
-        }
-        for (int e = bgather_off_.empty() ? 0 : bgather_off_[i]; !bgather_off_.empty() && e < bgather_off_[i + 1]; ++e) {
-            const int k = bgather_[e] >> 1;
-            if (bonds.broken[k]) continue;
-            if (bgather_[e] & 1) {
-                f += bonds.force_b[k];
-                t += bonds.torque_b[k];
-            } else {
-                f -= bonds.force_b[k];
-                t += bonds.torque_a[k];
-            }
-        }
-        double e_wall = 0.0;
-        const double r = p.radius[i];
-        // Planes.
-        for (std::size_t w = 0; w < npl; ++w) {
-            const PlaneWall& pl = planes[w];
-            Vec3& xi = plane_xi_[i * npl + w];
-            Vec3& mr = plane_mr_[i * npl + w];
-            Vec3& wf = pw_force_[i * nw + w];
-            Vec3& wt = pw_torque_[i * nw + w];
-            const Vec3 pt = pl.point(t_now);
-            const double s = (p.x[i] - pt).dot(pl.normal);
-            const double delta = r - s;
-            if (!(delta > 0.0)) {
-                xi.setZero();
-                mr.setZero();
-                wf.setZero();
-                wt.setZero();
-                continue;
-            }
-            const Vec3 nrm = -pl.normal;  // from particle to wall
-            const double ai = r - delta;  // contact point on the plane
-            const Vec3 v_rel = p.v[i] + ai * p.omega[i].cross(nrm) - pl.velocity;
-            const PairConstants& pc = materials.pair(p.material[i], pl.material);
-            const HertzMindlinResult hm = hertz_mindlin(pc, nrm, delta, v_rel, r, p.mass[i], dt, xi);
-            const Vec3 F = -hm.F_n * nrm + hm.F_t;
-            Vec3 T = ai * nrm.cross(hm.F_t);
-            if (roll && pc.mu_r > 0.0) {
-                RollingInput in;
-                in.n = nrm;
-                in.w_rel = p.omega[i];
-                in.F_n = hm.F_n;
-                in.S_n = hm.S_n;
-                in.R_star = r;
-                in.I_roll = p.inertia[i] + p.mass[i] * r * r;
-                in.I_spin = p.inertia[i];
-                in.mu_r = pc.mu_r;
-                in.dt = dt;
-                T += roll->torque(in, mr);
-            }
-            f += F;
-            t += T;
-            const Vec3 cp = p.x[i] + ai * nrm;
-            wf = -F;
-            wt = (cp - pt).cross(-F) - (T - ai * nrm.cross(hm.F_t));
-            const double S_t = 8.0 * pc.G_star * std::sqrt(r * delta);
-            e_wall += 0.4 * hm.k_n * delta * delta * std::sqrt(delta) + 0.5 * S_t * xi.squaredNorm();
-        }
-        // Meshes, with duplicate edge and vertex contacts removed.
-        for (std::size_t m = 0; m < meshes.size(); ++m) {
-            const MeshWall& mw = meshes[m];
-            MeshCandidates& mc = mesh_cand_[m];
-            Vec3& wf = pw_force_[i * nw + npl + m];
-            Vec3& wt = pw_torque_[i * nw + npl + m];
-            wf.setZero();
-            wt.setZero();
-            if (mc.off.empty()) continue;
-            constexpr int max_local = 32;
-            int acc_c[max_local];
-            int acc_v[max_local][2];
-            TriFeature acc_f[max_local];
-            Vec3 acc_cp[max_local];
-            int nacc = 0;
-            // Two passes: faces first, then edges and vertices not covered.
-            for (int pass = 0; pass < 2; ++pass) {
-                for (int c = mc.off[i]; c < mc.off[i + 1]; ++c) {
-                    const auto& tri = mw.triangles[mc.tri[c]];
-                    TriFeature feat;
-                    const Vec3 cp = closest_point_on_triangle(p.x[i], mw.vertices[tri[0]], mw.vertices[tri[1]],
-                                                              mw.vertices[tri[2]], feat);
-                    const double dist = (cp - p.x[i]).norm();
-                    if (!(dist < r)) continue;
-                    const bool is_face = feat == TriFeature::face;
-                    if ((pass == 0) != is_face) continue;
-                    int va = -1, vb = -1;
-                    switch (feat) {
-                    case TriFeature::edge01: va = tri[0]; vb = tri[1]; break;
-                    case TriFeature::edge12: va = tri[1]; vb = tri[2]; break;
-                    case TriFeature::edge20: va = tri[2]; vb = tri[0]; break;
-                    case TriFeature::vertex0: va = tri[0]; break;
-                    case TriFeature::vertex1: va = tri[1]; break;
-                    case TriFeature::vertex2: va = tri[2]; break;
-                    case TriFeature::face: break;
-                    }
-                    if (va > vb && vb >= 0) std::swap(va, vb);
-                    bool covered = false;
-                    for (int q = 0; q < nacc && !is_face; ++q) {
-                        const auto& tq = mw.triangles[mc.tri[acc_c[q]]];
-                        auto has = [&](int v) { return v < 0 || tq[0] == v || tq[1] == v || tq[2] == v; };
-                        if (acc_f[q] == TriFeature::face && has(va) && has(vb)) covered = true;
-                        if (acc_f[q] != TriFeature::face) {
-                            // same feature, or a vertex of an accepted edge
-                            if (acc_v[q][0] == va && acc_v[q][1] == vb) covered = true;
-                            if (vb < 0 && (acc_v[q][0] == va || acc_v[q][1] == va)) covered = true;
-                        }
-                    }
-                    if (covered || nacc == max_local) continue;
-                    acc_c[nacc] = c;
-                    acc_v[nacc][0] = va;
-                    acc_v[nacc][1] = vb;
-                    acc_f[nacc] = feat;
-                    acc_cp[nacc] = cp;
-                    ++nacc;
+    for (long blk = 0; blk < nblocks; ++blk) {
+        WallLoad* bw = nw ? &block_wall_[blk * nw] : nullptr;
+        for (std::size_t w = 0; w < nw; ++w) bw[w] = WallLoad{};
+        double work = 0.0;
+        const std::size_t i_end = std::min(n, (blk + 1) * block_);
+        for (std::size_t i = blk * block_; i < i_end; ++i) {
+            Vec3 f = p.mass[i] * g + p.f_ext[i];
+            Vec3 t = p.t_ext[i];
+            for (int e = pgather_off_[i]; e < pgather_off_[i + 1]; ++e) {
+                const int k = pgather_[e] >> 1;
+                if (!pair_touch_[k]) continue;
+                if (pgather_[e] & 1) {
+                    f -= pair_f_[k];
+                    t += pair_tj_[k];
+                } else {
+                    f += pair_f_[k];
+                    t += pair_ti_[k];
                 }
             }
-            const Vec3 centre = mw.centre(t_now);
-            int q = 0;
-            for (int c = mc.off[i]; c < mc.off[i + 1]; ++c) {
-                bool accepted = false;
-                int qa = 0;
-                for (qa = 0; qa < nacc; ++qa)
-                    if (acc_c[qa] == c) {
-                        accepted = true;
-                        break;
+            if (has_bonds)
+                for (int e = bgather_off_[i]; e < bgather_off_[i + 1]; ++e) {
+                    const int k = bgather_[e] >> 1;
+                    if (bonds.broken[k]) continue;
+                    if (bgather_[e] & 1) {
+                        f += bonds.force_b[k];
+                        t += bonds.torque_b[k];
+                    } else {
+                        f -= bonds.force_b[k];
+                        t += bonds.torque_a[k];
                     }
-                if (!accepted) {
-                    mc.xi[c].setZero();
-                    mc.mr[c].setZero();
+                }
+            const double r = p.radius[i];
+            // Planes.
+            for (std::size_t w = 0; w < npl; ++w) {
+                const PlaneWall& pl = planes[w];
+                Vec3& xi = plane_xi_[i * npl + w];
+                Vec3& mr = plane_mr_[i * npl + w];
+                const Vec3 pt = pl.point(t_now);
+                const double s = (p.x[i] - pt).dot(pl.normal);
+                const double delta = r - s;
+                if (!(delta > 0.0)) {
+                    xi.setZero();
+                    mr.setZero();
                     continue;
                 }
-                ++q;
-                const Vec3 cp = acc_cp[qa];
-                const Vec3 dvec = cp - p.x[i];
-                const double dist = dvec.norm();
-                const double delta = r - dist;
-                const Vec3 nrm = dvec / dist;
-                const double ai = dist;
-                const Vec3 v_rel = p.v[i] + ai * p.omega[i].cross(nrm) - mw.velocity_at(cp, t_now);
-                const PairConstants& pc = materials.pair(p.material[i], mw.material);
-                const HertzMindlinResult hm = hertz_mindlin(pc, nrm, delta, v_rel, r, p.mass[i], dt, mc.xi[c]);
+                const Vec3 nrm = -pl.normal;  // from particle to wall
+                const double ai = r - delta;  // contact point on the plane
+                const Vec3 v_rel = p.v[i] + ai * p.omega[i].cross(nrm) - pl.velocity;
+                const PairConstants& pc = materials.pair(p.material[i], pl.material);
+                const HertzMindlinResult hm = hertz_mindlin(contact_coeffs(pc, r, p.mass[i]), nrm, delta, v_rel, dt, xi);
                 const Vec3 F = -hm.F_n * nrm + hm.F_t;
-                Vec3 T = ai * nrm.cross(hm.F_t);
-                Vec3 Mroll = Vec3::Zero();
-                if (roll && pc.mu_r > 0.0) {
-                    RollingInput in;
-                    in.n = nrm;
-                    in.w_rel = p.omega[i];
-                    in.F_n = hm.F_n;
-                    in.S_n = hm.S_n;
-                    in.R_star = r;
-                    in.I_roll = p.inertia[i] + p.mass[i] * r * r;
-                    in.I_spin = p.inertia[i];
-                in.I_spin = p.inertia[i];
-                    in.mu_r = pc.mu_r;
-                    in.dt = dt;
-                    Mroll = roll->torque(in, mc.mr[c]);
-                    T += Mroll;
-                }
+                Vec3 M = Vec3::Zero();
+                if (roll && pc.mu_r > 0.0)
+                    M = roll->torque(rolling_input(nrm, p.omega[i], hm, r, p.inertia[i] + p.mass[i] * r * r,
+                                                   p.inertia[i], pc.mu_r, dt),
+                                     mr);
                 f += F;
-                t += T;
-                wf -= F;
-                wt += (cp - centre).cross(-F) - Mroll;
-                const double S_t = 8.0 * pc.G_star * std::sqrt(r * delta);
-                e_wall += 0.4 * hm.k_n * delta * delta * std::sqrt(delta) + 0.5 * S_t * mc.xi[c].squaredNorm();
+                t += ai * nrm.cross(hm.F_t) + M;
+                const Vec3 cp = p.x[i] + ai * nrm;
+                bw[w].force -= F;
+                bw[w].torque += (cp - pt).cross(-F) - M;
             }
-            (void)q;
+            // Meshes: one contact per touched feature (see walls.hpp).
+            for (std::size_t m = 0; m < meshes.size(); ++m) {
+                MeshCandidates& mc = mesh_cand_[m];
+                if (mc.off.empty() || mc.off[i] == mc.off[i + 1]) continue;
+                const MeshWall& mw = meshes[m];
+                WallLoad& L = bw[npl + m];
+                constexpr int max_local = 32;
+                int acc_c[max_local];
+                int acc_v[max_local][2];
+                TriFeature acc_f[max_local];
+                Vec3 acc_cp[max_local];
+                int nacc = 0;
+                const double tol2 = 1e-16 * r * r;  // coincident contact points: (1e-8 r)^2
+                // Faces first, then edges, then vertices; a lower feature is
+                // dropped when it belongs to an accepted one or lies at the
+                // same point.
+                for (int pass = 0; pass < 3; ++pass) {
+                    for (int c = mc.off[i]; c < mc.off[i + 1]; ++c) {
+                        const auto& tri = mw.triangles[mc.tri[c]];
+                        TriFeature feat;
+                        const Vec3 cp = closest_point_on_triangle(p.x[i], mw.vertices[tri[0]], mw.vertices[tri[1]],
+                                                                  mw.vertices[tri[2]], feat);
+                        if (!((cp - p.x[i]).squaredNorm() < r * r)) continue;
+                        const int level = feat == TriFeature::face ? 0
+                                          : (feat == TriFeature::edge01 || feat == TriFeature::edge12
+                                             || feat == TriFeature::edge20)
+                                              ? 1
+                                              : 2;
+                        if (level != pass) continue;
+                        int va, vb;
+                        feature_vertices(feat, tri, va, vb);
+                        bool covered = false;
+                        for (int q = 0; q < nacc && !covered; ++q) {
+                            if ((cp - acc_cp[q]).squaredNorm() <= tol2) covered = true;
+                            if (level == 0) continue;  // distinct faces never cover each other
+                            if (acc_f[q] == TriFeature::face) {
+                                const auto& tq = mw.triangles[mc.tri[acc_c[q]]];
+                                auto has = [&](int v) { return v < 0 || tq[0] == v || tq[1] == v || tq[2] == v; };
+                                if (has(va) && has(vb)) covered = true;
+                            } else if (acc_v[q][0] == va && acc_v[q][1] == vb) {
+                                covered = true;  // the same edge or vertex from another triangle
+                            } else if (vb < 0 && acc_v[q][1] >= 0 && (acc_v[q][0] == va || acc_v[q][1] == va)) {
+                                covered = true;  // a vertex of an accepted edge
+                            }
+                        }
+                        if (covered || nacc == max_local) continue;
+                        acc_c[nacc] = c;
+                        acc_v[nacc][0] = va;
+                        acc_v[nacc][1] = vb;
+                        acc_f[nacc] = feat;
+                        acc_cp[nacc] = cp;
+                        ++nacc;
+                    }
+                }
+                auto accepted = [&](int c) {
+                    for (int q = 0; q < nacc; ++q)
+                        if (acc_c[q] == c) return q;
+                    return -1;
+                };
+                // A contact that moves onto a neighbouring triangle (across an
+                // edge, or from a face to its edge) keeps its history.
+                for (int q = 0; q < nacc; ++q) {
+                    const int c = acc_c[q];
+                    if (!(mc.xi[c].isZero(0) && mc.mr[c].isZero(0))) continue;
+                    for (int o = mc.off[i]; o < mc.off[i + 1]; ++o) {
+                        if (mc.xi[o].isZero(0) && mc.mr[o].isZero(0)) continue;
+                        if (accepted(o) >= 0) continue;
+                        if (!shares_vertex(mw.triangles[mc.tri[c]], mw.triangles[mc.tri[o]])) continue;
+                        mc.xi[c] = mc.xi[o];
+                        mc.mr[c] = mc.mr[o];
+                        mc.xi[o].setZero();
+                        mc.mr[o].setZero();
+                        break;
+                    }
+                }
+                const Vec3 centre = mw.centre(t_now);
+                for (int c = mc.off[i]; c < mc.off[i + 1]; ++c) {
+                    const int qa = accepted(c);
+                    if (qa < 0) {
+                        mc.xi[c].setZero();
+                        mc.mr[c].setZero();
+                        mc.delta[c] = 0.0;
+                        continue;
+                    }
+                    const Vec3 cp = acc_cp[qa];
+                    const Vec3 dvec = cp - p.x[i];
+                    const double dist = dvec.norm();
+                    const double delta = r - dist;
+                    mc.delta[c] = delta;
+                    const Vec3 nrm = dvec / dist;
+                    const double ai = dist;
+                    const Vec3 v_rel = p.v[i] + ai * p.omega[i].cross(nrm) - mw.velocity_at(cp, t_now);
+                    const PairConstants& pc = materials.pair(p.material[i], mw.material);
+                    const HertzMindlinResult hm =
+                        hertz_mindlin(contact_coeffs(pc, r, p.mass[i]), nrm, delta, v_rel, dt, mc.xi[c]);
+                    const Vec3 F = -hm.F_n * nrm + hm.F_t;
+                    Vec3 M = Vec3::Zero();
+                    if (roll && pc.mu_r > 0.0)
+                        M = roll->torque(rolling_input(nrm, p.omega[i], hm, r, p.inertia[i] + p.mass[i] * r * r,
+                                                       p.inertia[i], pc.mu_r, dt),
+                                         mc.mr[c]);
+                    f += F;
+                    t += ai * nrm.cross(hm.F_t) + M;
+                    L.force -= F;
+                    L.torque += (cp - centre).cross(-F) - M;
+                }
+            }
+            p.f[i] = f;
+            p.torque[i] = t;
+            if (kick && !p.fixed[i]) {
+                p.v[i] += (h * inv_mass_[i]) * f;
+                p.omega[i] += (h * inv_inertia_[i]) * t;
+                work += (p.f_ext[i].dot(p.v[i]) + p.t_ext[i].dot(p.omega[i])) * h;
+            }
         }
-        wall_energy_[i] = e_wall;
-        p.f[i] = f;
-        p.torque[i] = t;
+        block_work_[blk] = work;
     }
-    for (std::size_t w = 0; w < nw; ++w) wall_loads_[w] = sum_wall(pw_force_, pw_torque_, p.size(), nw, w);
+    for (std::size_t w = 0; w < nw; ++w) {
+        WallLoad s;
+        for (long blk = 0; blk < nblocks; ++blk) {
+            s.force += block_wall_[blk * nw + w].force;
+            s.torque += block_wall_[blk * nw + w].torque;
+        }
+        wall_loads_[w] = s;
+    }
+    if (kick)
+        for (long blk = 0; blk < nblocks; ++blk) work_in_ += block_work_[blk];
     if (n_broke > 0) record_breaks();
 }
 
@@ -655,13 +718,31 @@ void Simulation::record_breaks()
     }
 }
 
+namespace {
+
+// cos x and sin(x)/x from x^2, exact to double precision for x^2 < 1e-4
+// (the first omitted terms are below 1e-24); libm beyond.
+inline void cos_sinc(double x2, double& c, double& sc)
+{
+    if (x2 < 1e-4) {
+        c = 1.0 - x2 * (1.0 / 2) * (1.0 - x2 * (1.0 / 12) * (1.0 - x2 * (1.0 / 30) * (1.0 - x2 * (1.0 / 56))));
+        sc = 1.0 - x2 * (1.0 / 6) * (1.0 - x2 * (1.0 / 20) * (1.0 - x2 * (1.0 / 42) * (1.0 - x2 * (1.0 / 72))));
+        return;
+    }
+    const double x = std::sqrt(x2);
+    c = std::cos(x);
+    sc = std::sin(x) / x;
+}
+
+}  // namespace
+
 void Simulation::step()
 {
     if (!initialised_) throw StateError("Simulation::step() called before initialise()");
     ParticleStore& p = particles;
     const double dt = settings.time_step;
     const double h = 0.5 * dt;
-    const long n = static_cast<long>(p.size());
+    const std::size_t n = p.size();
     // Work of the walls over this step (first half with the current loads).
     double work = 0.0;
     for (std::size_t w = 0; w < planes.size(); ++w) work -= wall_loads_[w].force.dot(planes[w].velocity) * h;
@@ -669,51 +750,59 @@ void Simulation::step()
         const WallLoad& L = wall_loads_[planes.size() + m];
         work -= (L.force.dot(meshes[m].velocity) + L.torque.dot(meshes[m].angular_velocity)) * h;
     }
-    double ext = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : ext)
-    for (long i = 0; i < n; ++i) {
-        if (p.fixed[i]) {
-            p.x[i] += dt * p.v[i];
-            continue;
+    // Verlet skin left for the particles once the walls have moved.
+    double mesh_travel = 0.0;
+    for (std::size_t m = 0; m < meshes.size(); ++m)
+        mesh_travel = std::max(mesh_travel, (meshes[m].velocity.norm() + meshes[m].angular_velocity.norm() * mesh_extent_[m])
+                                                * (time_ + dt - mesh_time_at_build_));
+    const double eff_skin = settings.skin - 2.0 * mesh_travel;
+    const double lim2 = 0.25 * eff_skin * eff_skin;
+    const std::vector<Vec3>& x0 = tracker_.reference();
+    const long nblocks = static_cast<long>((n + block_ - 1) / block_);
+    int moved_far = x0.size() != n || eff_skin <= 0.0;
+    // First half-kick, drift and rotation; the displacement check for the
+    // neighbour lists rides along. q(t+dt) = dq q with
+    // dq = (cos(|w| dt/2), sin(|w| dt/2) w/|w|).
+#pragma omp parallel for schedule(static) reduction(| : moved_far)
+    for (long blk = 0; blk < nblocks; ++blk) {
+        double ext = 0.0;
+        const std::size_t i_end = std::min(n, (blk + 1) * block_);
+        for (std::size_t i = blk * block_; i < i_end; ++i) {
+            if (p.fixed[i]) {
+                p.x[i] += dt * p.v[i];
+            } else {
+                p.v[i] += (h * inv_mass_[i]) * p.f[i];
+                p.omega[i] += (h * inv_inertia_[i]) * p.torque[i];
+                ext += (p.f_ext[i].dot(p.v[i]) + p.t_ext[i].dot(p.omega[i])) * h;
+                p.x[i] += dt * p.v[i];
+                const double x2 = p.omega[i].squaredNorm() * (h * h);
+                if (x2 > 0.0) {
+                    double c, sc;
+                    cos_sinc(x2, c, sc);
+                    const Vec3 u = (sc * h) * p.omega[i];
+                    const Quat dq(c, u.x(), u.y(), u.z());
+                    Quat q = dq * p.q[i];
+                    q.coeffs() *= 1.5 - 0.5 * q.coeffs().squaredNorm();  // |q| = 1 to first order
+                    p.q[i] = q;
+                }
+            }
+            if (i < x0.size() && !((p.x[i] - x0[i]).squaredNorm() <= lim2)) moved_far |= 1;  // NaN too
         }
-        p.v[i] += h / p.mass[i] * p.f[i];
-        p.omega[i] += h / p.inertia[i] * p.torque[i];
-        ext += (p.f_ext[i].dot(p.v[i]) + p.t_ext[i].dot(p.omega[i])) * h;
-        p.x[i] += dt * p.v[i];
-        const double wn = p.omega[i].norm();
-        if (wn > 0.0) {
-            const Quat dq(Eigen::AngleAxisd(wn * dt, p.omega[i] / wn));
-            p.q[i] = (dq * p.q[i]).normalized();
-        }
+        block_work_[blk] = ext;
     }
+    for (long blk = 0; blk < nblocks; ++blk) work += block_work_[blk];
     time_ += dt;
     ++step_;
     for (auto& m : meshes) m.move_to(time_);
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
-
-    double mesh_travel = 0.0;
-    for (const auto& m : meshes) {
-        double rmax = 0.0;
-        for (const auto& v : m.vertices) rmax = std::max(rmax, (v - m.centre(time_)).norm());
-        mesh_travel = std::max(mesh_travel, (m.velocity.norm() + m.angular_velocity.norm() * rmax)
-                                                * (time_ - mesh_time_at_build_));
-    }
-    const double eff_skin = settings.skin - 2.0 * mesh_travel;
-    if (eff_skin <= 0.0 || tracker_.needs_rebuild(p.x, eff_skin)) rebuild_lists();
-    compute_forces();
-#pragma omp parallel for schedule(static) reduction(+ : ext)
-    for (long i = 0; i < n; ++i) {
-        if (p.fixed[i]) continue;
-        p.v[i] += h / p.mass[i] * p.f[i];
-        p.omega[i] += h / p.inertia[i] * p.torque[i];
-        ext += (p.f_ext[i].dot(p.v[i]) + p.t_ext[i].dot(p.omega[i])) * h;
-    }
+    if (moved_far) rebuild_lists();
+    compute_forces(true);
     for (std::size_t w = 0; w < planes.size(); ++w) work -= wall_loads_[w].force.dot(planes[w].velocity) * h;
     for (std::size_t m = 0; m < meshes.size(); ++m) {
         const WallLoad& L = wall_loads_[planes.size() + m];
         work -= (L.force.dot(meshes[m].velocity) + L.torque.dot(meshes[m].angular_velocity)) * h;
     }
-    work_in_ += work + ext;
+    work_in_ += work;
 }
 
 void Simulation::check_finite() const
@@ -741,9 +830,34 @@ Energies Simulation::energies() const
         e.kinetic_translational += 0.5 * p.mass[i] * p.v[i].squaredNorm();
         e.kinetic_rotational += 0.5 * p.inertia[i] * p.omega[i].squaredNorm();
         e.gravity_potential -= p.mass[i] * settings.gravity.dot(p.x[i]);
-        e.contact_elastic += wall_energy_.empty() ? 0.0 : wall_energy_[i];
     }
-    for (double pe : pair_energy_) e.contact_elastic += pe;
+    // Contact elastic energy from the current overlaps and spring histories
+    // (hertz_mindlin_energy), evaluated here rather than in the force loop.
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const Index i = pairs_[k].i, j = pairs_[k].j;
+        const double delta = p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
+        if (delta > 0.0) e.contact_elastic += hertz_mindlin_energy(pair_cc_[k], delta, pair_xi_[k]);
+    }
+    const std::size_t npl = planes.size();
+    for (std::size_t i = 0; i < p.size() && initialised_; ++i) {
+        for (std::size_t w = 0; w < npl; ++w) {
+            const double delta = p.radius[i] - (p.x[i] - planes[w].point(time_)).dot(planes[w].normal);
+            if (delta > 0.0)
+                e.contact_elastic += hertz_mindlin_energy(
+                    contact_coeffs(materials.pair(p.material[i], planes[w].material), p.radius[i], p.mass[i]), delta,
+                    plane_xi_[i * npl + w]);
+        }
+    }
+    for (std::size_t m = 0; m < meshes.size() && initialised_; ++m) {
+        const MeshCandidates& mc = mesh_cand_[m];
+        for (std::size_t c = 0; c < mc.tri.size(); ++c) {
+            if (!(mc.delta[c] > 0.0)) continue;
+            const Index i = mc.particle[c];
+            e.contact_elastic += hertz_mindlin_energy(
+                contact_coeffs(materials.pair(p.material[i], meshes[m].material), p.radius[i], p.mass[i]), mc.delta[c],
+                mc.xi[c]);
+        }
+    }
     for (std::size_t k = 0; k < bonds.size(); ++k)
         if (!bonds.broken[k])
             e.bond_elastic += parallel_bond_energy(bonds.Fn[k], bonds.Fs[k], bonds.Mt[k], bonds.Mb[k],
@@ -771,9 +885,10 @@ std::vector<std::size_t> Simulation::broken_by_type() const
 std::size_t Simulation::contacts_in_touch() const
 {
     std::size_t c = 0;
-    for (std::size_t k = 0; k < pairs_.size(); ++k)
-        c += (particles.radius[pairs_[k].i] + particles.radius[pairs_[k].j]
-              - (particles.x[pairs_[k].j] - particles.x[pairs_[k].i]).norm()) > 0.0;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const double rsum = particles.radius[pairs_[k].i] + particles.radius[pairs_[k].j];
+        c += (particles.x[pairs_[k].j] - particles.x[pairs_[k].i]).squaredNorm() < rsum * rsum;
+    }
     return c;
 }
 

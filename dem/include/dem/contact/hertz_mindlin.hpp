@@ -40,49 +40,87 @@
 
 namespace dem {
 
+/// Per-contact constants of Eq. (1)-(2), cached once per pair when the
+/// neighbour list is built (they depend on the materials, R* and m* only):
+///   k_n = 4/3 E* sqrt(R*),  s_n = 2 E* sqrt(R*),  s_t = 8 G* sqrt(R*),
+///   c_n = gamma_n sqrt(m* k_n),  c_t = gamma_t sqrt(s_t m*),
+/// so that S_n = s_n delta^1/2, S_t = s_t delta^1/2 and the dashpots are
+/// c_n delta^1/4 v_n and c_t delta^1/4 v_t.
+struct ContactCoeffs {
+    double k_n = 0, s_n = 0, s_t = 0, c_n = 0, c_t = 0, mu_s = 0;
+};
+
+inline ContactCoeffs contact_coeffs(const PairConstants& pc, double R_star, double m_star)
+{
+    ContactCoeffs c;
+    const double sR = std::sqrt(R_star);
+    c.k_n = 4.0 / 3.0 * pc.E_star * sR;
+    c.s_n = 2.0 * pc.E_star * sR;
+    c.s_t = 8.0 * pc.G_star * sR;
+    c.c_n = pc.gamma_n * std::sqrt(m_star * c.k_n);
+    c.c_t = pc.gamma_t * std::sqrt(c.s_t * m_star);
+    c.mu_s = pc.mu_s;
+    return c;
+}
+
 struct HertzMindlinResult {
     Vec3 F_t;          ///< tangential force on i
     double F_n = 0;    ///< normal force magnitude (>= 0), pushes i along -n
     double S_n = 0;    ///< tangent normal stiffness dF_n/d(delta) of the elastic part
-    double k_n = 0;    ///< 4/3 E* sqrt(R*)
 };
 
 /// Evaluates Eq. (1)-(3) for one contact and updates its history xi.
-inline HertzMindlinResult hertz_mindlin(const PairConstants& pc, const Vec3& n, double delta,
-                                        const Vec3& v_rel, double R_star, double m_star,
+/// Defined in the header so that the force loops inline it.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline HertzMindlinResult hertz_mindlin(const ContactCoeffs& cc, const Vec3& n, double delta, const Vec3& v_rel,
                                         double dt, Vec3& xi)
 {
     HertzMindlinResult r;
     const double sqrt_d = std::sqrt(delta);
-    const double sqrt_Rd = std::sqrt(R_star * delta);
-    r.k_n = 4.0 / 3.0 * pc.E_star * std::sqrt(R_star);
-    r.S_n = 2.0 * pc.E_star * sqrt_Rd;
+    const double q_d = std::sqrt(sqrt_d);  // delta^1/4
+    r.S_n = cc.s_n * sqrt_d;
     const double vn = v_rel.dot(n);  // > 0: approaching
-    const double fn = r.k_n * delta * sqrt_d
-                      + pc.gamma_n * std::sqrt(m_star * r.k_n) * std::sqrt(sqrt_d) * vn;
+    const double fn = cc.k_n * delta * sqrt_d + cc.c_n * q_d * vn;
     r.F_n = fn > 0.0 ? fn : 0.0;
 
     const Vec3 vt = v_rel - vn * n;
     // Keep the spring in the current tangent plane, with its length.
-    const double xi_norm = xi.norm();
-    if (xi_norm > 0.0) {
-        xi -= xi.dot(n) * n;
-        const double new_norm = xi.norm();
-        if (new_norm > 0.0) xi *= xi_norm / new_norm;
+    const double xn = xi.dot(n);
+    if (xn != 0.0) {
+        const double len2 = xi.squaredNorm();
+        xi -= xn * n;
+        const double new2 = xi.squaredNorm();
+        if (new2 > 0.0) xi *= std::sqrt(len2 / new2);
     }
     xi += vt * dt;
-    const double S_t = 8.0 * pc.G_star * sqrt_Rd;
-    const double c_t = pc.gamma_t * std::sqrt(S_t * m_star);
+    const double S_t = cc.s_t * sqrt_d;
+    const double c_t = cc.c_t * q_d;
     r.F_t = -S_t * xi - c_t * vt;
-    const double ft = r.F_t.norm();
-    const double limit = pc.mu_s * r.F_n;
-    if (ft > limit) {
-        if (ft > 0.0) {
-            r.F_t *= limit / ft;
-            xi = -(r.F_t + c_t * vt) / S_t;
-        }
+    const double ft2 = r.F_t.squaredNorm();
+    const double limit = cc.mu_s * r.F_n;
+    if (ft2 > limit * limit) {
+        r.F_t *= limit / std::sqrt(ft2);
+        xi = -(r.F_t + c_t * vt) / S_t;
     }
     return r;
+}
+
+/// Elastic energy of one contact, J: the Hertz part 2/5 k_n delta^5/2 and
+/// the tangential spring 1/2 S_t |xi|^2.
+inline double hertz_mindlin_energy(const ContactCoeffs& cc, double delta, const Vec3& xi)
+{
+    const double sqrt_d = std::sqrt(delta);
+    return 0.4 * cc.k_n * delta * delta * sqrt_d + 0.5 * cc.s_t * sqrt_d * xi.squaredNorm();
+}
+
+/// The same law from the material-pair constants, R* and m* (for tests and
+/// single contacts).
+inline HertzMindlinResult hertz_mindlin(const PairConstants& pc, const Vec3& n, double delta, const Vec3& v_rel,
+                                        double R_star, double m_star, double dt, Vec3& xi)
+{
+    return hertz_mindlin(contact_coeffs(pc, R_star, m_star), n, delta, v_rel, dt, xi);
 }
 
 }  // namespace dem

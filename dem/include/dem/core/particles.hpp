@@ -8,6 +8,10 @@
 /// (bonds form between pairs with d < r_c,i + r_c,j; default r_c = 1.1 r).
 /// Mass m = rho 4/3 pi r^3 and moment of inertia I = 2/5 m r^2 are derived
 /// from the material density.
+///
+/// The body tag groups particles into separate bodies (e.g. two clams in
+/// one run): bonds form only between particles of the same body. It is a
+/// plain integer, 0 by default; set particles.body[i] after add().
 #include "dem/core/types.hpp"
 
 #include <vector>
@@ -20,6 +24,7 @@ struct ParticleStore {
     std::vector<Id> id;                ///< stable global id
     std::vector<int> material;         ///< index into MaterialTable
     std::vector<int> region;           ///< user tag (e.g. shell region), -1 none
+    std::vector<int> body;             ///< body tag: bonds form only within a body (default 0)
     std::vector<std::uint8_t> fixed;   ///< 1: not integrated (held in place)
     std::vector<double> radius;        ///< physical radius, m
     std::vector<double> contact_radius;///< bond-formation radius, m

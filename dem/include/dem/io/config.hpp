@@ -19,8 +19,9 @@
 ///                    normal_strength Pa, shear_strength Pa, radius_factor 1, damping_ratio 0}]}
 ///   particles:
 ///     contact_radius_factor: 1.1
-///     file: particles.csv            # columns id,material,x,y,z,radius[,contact_radius][,vx,vy,vz][,region][,fixed]
-///     blocks: [{material, radius, spacing, origin: [x,y,z], counts: [nx,ny,nz], velocity: [..], region: -1}]
+///     file: particles.csv            # columns id,material,x,y,z,radius[,contact_radius][,vx,vy,vz][,region][,fixed][,body]
+///     blocks: [{material, radius, spacing, origin: [x,y,z], counts: [nx,ny,nz], velocity: [..], region: -1, body: 0}]
+///     # body: a whole number >= 0 (default 0); bonds form only between particles of the same body
 ///   walls: [{name, type: plane, material, point: [..], normal: [..], velocity: [0,0,0]}
 ///           {name, type: stl, material, file, scale: 1, translate: [..], velocity: [..], angular_velocity: [..]}]
 ///   gravity: [0, 0, -9.81]

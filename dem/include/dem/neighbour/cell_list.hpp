@@ -41,6 +41,9 @@ private:
 class VerletTracker {
 public:
     void reset(const std::vector<Vec3>& x) { x0_ = x; }
+    /// Positions at the last reset (the integrator tests displacements in
+    /// its own loop against these).
+    const std::vector<Vec3>& reference() const { return x0_; }
     /// True when some particle moved more than skin/2 (or the count changed).
     bool needs_rebuild(const std::vector<Vec3>& x, double skin) const;
 

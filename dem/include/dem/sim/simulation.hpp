@@ -12,12 +12,19 @@
 /// The scheme is time-reversible and symplectic for conservative forces;
 /// velocity-dependent forces (damping, friction) use the half-step
 /// velocities. Fixed particles keep their velocity (zero by default).
+/// The quaternion increment dq = (cos x, sin(x)/x dt/2 w), x = |w| dt/2, is
+/// evaluated from x^2 by its Taylor series where x < 1e-2 (exact to double
+/// precision there: the first omitted term is below 1e-24), else by libm.
 ///
 /// Forces on a particle are gathered from per-pair results in the order of
 /// the partner's global id (contacts, then bonds), then walls, gravity and
 /// the external (fluid) load. Each pair and bond is computed independently,
 /// so the results are bit-identical for any OpenMP thread count and any
-/// storage order of the particles.
+/// storage order of the particles. Wall loads and the external work are
+/// summed over fixed blocks of 256 particles and then over the blocks in
+/// order, so they are thread-count independent too. Contact constants
+/// (contact_coeffs()) are cached per pair when the neighbour list is built;
+/// the contact elastic energy is evaluated by energies(), not every step.
 ///
 /// Time-step guard (time_step_report()): the Rayleigh step
 ///   dt_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766)   (smallest r per material),
@@ -29,6 +36,7 @@
 /// allow_unsafe_time_step is set (then it warns on stderr).
 #include "dem/bond/bonds.hpp"
 #include "dem/bond/parallel_bond.hpp"
+#include "dem/contact/hertz_mindlin.hpp"
 #include "dem/contact/rolling.hpp"
 #include "dem/core/materials.hpp"
 #include "dem/core/particles.hpp"
@@ -97,7 +105,8 @@ public:
     /// Advances one step dt (forming bonds when their time has come).
     void step();
     /// Creates bonds between all pairs within their contact radii whose
-    /// materials have a bond type; returns how many. Re-checks the time step.
+    /// materials have a bond type and that belong to the same body
+    /// (particles.body); returns how many. Re-checks the time step.
     std::size_t create_bonds();
 
     double time() const { return time_; }
@@ -127,7 +136,9 @@ public:
     void check_finite() const;
 
 private:
-    void compute_forces();
+    /// Evaluates all forces at the current state. With `kick`, the gather
+    /// loop also applies the second half-kick of velocity Verlet.
+    void compute_forces(bool kick);
     void rebuild_lists();
     void index_bonds();  // sort bonds by id pair, build the gather lists
     void record_breaks();
@@ -145,9 +156,13 @@ private:
     VerletTracker tracker_;
     std::vector<double> search_radius_;
     std::vector<Pair> pairs_;
+    std::vector<ContactCoeffs> pair_cc_;        // per-pair constants, set at list rebuild
+    std::vector<std::uint8_t> pair_touch_;      // 1: in contact at the last evaluation
     std::vector<Vec3> pair_xi_, pair_mr_;       // tangential and rolling history
     std::vector<Vec3> pair_f_, pair_ti_, pair_tj_;
-    std::vector<double> pair_energy_;
+    std::vector<Pair> prev_pairs_;              // the previous list, for carrying histories
+    std::vector<Vec3> prev_xi_, prev_mr_;
+    std::vector<std::uint8_t> prev_touch_;
     std::vector<int> pgather_off_, pgather_;    // CSR per particle: 2*k + side
     std::vector<int> bgather_off_, bgather_;
     // Plane contacts: history per particle and plane.
@@ -157,19 +172,23 @@ private:
         std::vector<Index> particle;
         std::vector<int> tri;
         std::vector<Vec3> xi, mr;
-        std::vector<int> off;  // per particle
+        std::vector<double> delta;  // overlap of an accepted contact, 0 otherwise
+        std::vector<int> off;       // per particle
     };
     std::vector<MeshCandidates> mesh_cand_;
-    std::vector<double> mesh_moved_;  // max vertex travel since the last rebuild
+    std::vector<double> mesh_extent_;  // max vertex distance from the centre (rigid: constant)
     double mesh_time_at_build_ = 0;
-    // Per-particle wall loads of the last step (N x walls) and their sums.
-    std::vector<Vec3> pw_force_, pw_torque_;
+    // Wall loads and external work, summed per fixed block of particles and
+    // then over blocks in order: the same sums for any thread count.
+    static constexpr std::size_t block_ = 256;
+    std::vector<WallLoad> block_wall_;  // blocks x walls
+    std::vector<double> block_work_;    // external work per block
     std::vector<WallLoad> wall_loads_;
-    std::vector<double> wall_energy_;  // per particle elastic energy in wall contacts
     std::vector<BreakEvent> events_;
     double work_in_ = 0;
     double mech0_ = 0;
     std::vector<Index> scratch_;
+    std::vector<double> inv_mass_, inv_inertia_;  // set in initialise()
 };
 
 }  // namespace dem

@@ -10,7 +10,23 @@
 /// angular velocity w: x(t) = c(t) + R(w t) (x_0 - c_0); the wall velocity
 /// at a point is v + w x (x - c(t)).
 /// Each wall records the total contact force on it and the torque about its
-/// reference point (the plane point or the mesh centre) every step.
+/// reference point (the plane point or the mesh centre) every step:
+///   F_wall = -sum_c F_c,  T_wall = sum_c (x_c - x_ref) x (-F_c) - M_roll,c.
+///
+/// Mesh contacts: a sphere touches a triangle where the closest point of the
+/// triangle (its face, one of its edges or one of its vertices) is nearer
+/// than r; the normal runs from the centre to that point and the overlap is
+/// r - distance. A sphere on a shared edge or vertex is seen by several
+/// triangles, so the candidates are taken faces first, then edges, then
+/// vertices, and one is dropped when (a) its edge or vertex belongs to an
+/// accepted face, (b) it is the same edge or vertex as an accepted one, (c)
+/// it is a vertex of an accepted edge, or (d) its contact point lies within
+/// 1e-8 r of an accepted one (two coplanar faces meeting at their edge). On
+/// a flat mesh this gives exactly one contact, the plane's. The tangential
+/// and rolling histories belong to a (particle, triangle) candidate; when a
+/// contact moves onto a triangle that shares a vertex with the one that held
+/// it (a sphere sliding across an edge), its history moves along. Tested in
+/// tests/walls/test_mesh_wall.cpp against a plane and against Hertz theory.
 #include "dem/core/types.hpp"
 
 #include <array>

@@ -1,0 +1,50 @@
+// clamdem calibrate STUDY.yaml: screening, steepest ascent, response surface,
+// optimum and verification, as stages of a study file (dem/include/dem/study/calibration.hpp).
+#include "commands.hpp"
+
+#include "dem/study/calibration.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace clamdem {
+int cmd_calibrate(int argc, char** argv)
+{
+    const char* usage =
+        "usage: clamdem calibrate STUDY.yaml [--parallel N] [--quiet]\n"
+        "  Runs the stages of the study (pb, factorial, steepest, bbd, ccd, optimise, verify).\n"
+        "  Runs are cached under the output folder: a second call repeats no finished run.\n"
+        "  Outputs: <output>/<stage>/{design.csv, analysis.json, *.svg} and <output>/report.md.\n";
+    std::string file;
+    dem::study::CalibrateOptions opt;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "-h" || a == "--help") {
+            std::cout << usage;
+            return 0;
+        } else if (a == "--parallel" && i + 1 < argc) {
+            char* end = nullptr;
+            const long n = std::strtol(argv[++i], &end, 10);
+            if (!end || *end || n < 1) {
+                std::cerr << "clamdem calibrate: --parallel needs a positive integer\n" << usage;
+                return 2;
+            }
+            opt.parallel = static_cast<int>(n);
+        } else if (a == "--quiet") {
+            opt.quiet = true;
+        } else if (!a.empty() && a[0] != '-' && file.empty()) {
+            file = a;
+        } else {
+            std::cerr << "clamdem calibrate: unexpected argument '" << a << "'\n" << usage;
+            return 2;
+        }
+    }
+    if (file.empty()) {
+        std::cerr << usage;
+        return 2;
+    }
+    return dem::study::run_calibration(file, opt, std::cerr);
+}
+}  // namespace clamdem

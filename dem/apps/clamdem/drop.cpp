@@ -1,0 +1,324 @@
+// clamdem drop DROP.yaml: the drop test of a clam model onto a steel plate.
+//
+// Keys (SI; physics in dem/include/dem/experiments/drop_test.hpp and
+// measurement_chain.hpp; the resolved file is written as drop.yaml):
+//   model: PATH                     [required] clam model directory (clamdem build)
+//   height: 1.30                    m, [0.01, 10]
+//   orientation: flat               flat|anterior|posterior|dorsal|ventral|random
+//   seed: 1                         for orientation: random
+//   gap: 0.2e-3                     m, clearance above the plate at t = 0
+//   settle_time: 2e-4               s after separation
+//   max_time: 3e-3                  s
+//   time: {step: 0}                 s; 0: the largest step the guard allows
+//   force_interval: 1e-6            s, recording interval of the plate force
+//   fracture: {crack_length: 3e-3}  m
+//   plate: {material: stainless_steel}
+//   measurement: {load_cell: {enabled: true, natural_frequency: 500, damping_ratio: 0.1},
+//                 gauge: {filter_order: 2, cutoff: 100, sample_rate: 1000, phase: 0, averaging: 1}}
+//   physics: {...}                  merged over the model's physics, e.g.
+//                                   {bonds: {shell-shell: {normal_strength: 8e6}}}
+//   output: {directory: results, vtk_interval: 5e-5 (0: off)}
+//   threads: 0
+// Command-line overrides: --output DIR --height H --orientation O --seed S.
+// Writes: drop.yaml, case.yaml + particles.csv (the generated DEM case),
+// force.csv (raw plate force), measured.csv (load cell, filter), gauge.csv
+// (readings), breaks.csv, summary.json, force.svg, particles/bonds .pvd.
+#include "commands.hpp"
+#include "output.hpp"
+
+#include "dem/experiments/drop_test.hpp"
+#include "dem/io/atomic_file.hpp"
+#include "dem/io/config.hpp"
+#include "dem/io/json.hpp"
+#include "dem/io/svg_plot.hpp"
+#include "dem/io/yaml_node.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <omp.h>
+
+namespace clamdem {
+
+namespace {
+
+using namespace dem;
+
+struct DropInput {
+    std::filesystem::path model, out_dir;
+    experiments::DropSettings s;
+    double time_step = 0, vtk_interval = 0;
+    int threads = 0;
+    std::string physics_override, resolved;
+};
+
+DropInput read_input(const std::filesystem::path& file)
+{
+    const io::YamlNode top = io::YamlNode::load(file);
+    top.keys({"model", "height", "orientation", "seed", "gap", "settle_time", "max_time", "time", "force_interval",
+              "fracture", "plate", "measurement", "physics", "output", "threads"});
+    const auto base = file.parent_path();
+    DropInput in;
+    auto& s = in.s;
+    in.model = base / top.required("model").str();
+    s.height = top.get("height", s.height, 0.01, 10);
+    s.orientation = top.get_choice("orientation", s.orientation, {"flat", "anterior", "posterior", "dorsal", "ventral", "random"});
+    s.seed = static_cast<std::uint64_t>(top.get_int("seed", 1, 0, 1L << 53));
+    s.gap = top.get("gap", s.gap, 0, 0.1);
+    s.settle_time = top.get("settle_time", s.settle_time, 0, 10);
+    s.max_time = top.get("max_time", s.max_time, 0, 100, true);
+    {
+        const io::YamlNode t = top.section("time");
+        t.keys({"step"});
+        in.time_step = t.get("step", 0.0, 0, 1e-2);
+    }
+    s.force_interval = top.get("force_interval", s.force_interval, 0, 1e-2, true);
+    {
+        const io::YamlNode f = top.section("fracture");
+        f.keys({"crack_length"});
+        s.crack_length = f.get("crack_length", s.crack_length, 0, 1);
+        const io::YamlNode pl = top.section("plate");
+        pl.keys({"material"});
+        s.plate_material = pl.get_str("material", s.plate_material);
+    }
+    {
+        const io::YamlNode m = top.section("measurement");
+        m.keys({"load_cell", "gauge"});
+        const io::YamlNode lc = m.section("load_cell");
+        lc.keys({"enabled", "natural_frequency", "damping_ratio"});
+        auto& L = s.chain.load_cell;
+        L.enabled = lc.get_bool("enabled", L.enabled);
+        L.natural_frequency = lc.get("natural_frequency", L.natural_frequency, 0, 1e7, true);
+        L.damping_ratio = lc.get("damping_ratio", L.damping_ratio, 0, 2, true);
+        const io::YamlNode g = m.section("gauge");
+        g.keys({"filter_order", "cutoff", "sample_rate", "phase", "averaging"});
+        auto& G = s.chain.gauge;
+        G.filter_order = static_cast<int>(g.get_int("filter_order", G.filter_order, 0, 8));
+        G.cutoff = g.get("cutoff", G.cutoff, 0, 1e7, true);
+        G.sample_rate = g.get("sample_rate", G.sample_rate, 0, 1e8, true);
+        G.phase = g.get("phase", G.phase, 0, 0.999999);
+        G.averaging = static_cast<int>(g.get_int("averaging", G.averaging, 1, 100000));
+    }
+    if (top.has("physics")) {
+        const io::YamlNode ph = top.child("physics");
+        ph.keys({"materials", "interactions", "contact", "bonds"});
+        YAML::Emitter em;
+        em << ph.node();
+        in.physics_override = em.c_str();
+    }
+    {
+        const io::YamlNode o = top.section("output");
+        o.keys({"directory", "vtk_interval"});
+        in.out_dir = base / o.get_str("directory", "results");
+        in.vtk_interval = o.get("vtk_interval", 5e-5, 0, 10);
+    }
+    in.threads = static_cast<int>(top.get_int("threads", 0, 0, 1024));
+    in.resolved = top.emit();
+    return in;
+}
+
+void write_series(const std::filesystem::path& dir, const experiments::DropResult& r)
+{
+    {
+        std::string csv = "time_s,plate_force_N\n";
+        char l[96];
+        for (std::size_t i = 0; i < r.force.size(); ++i) {
+            std::snprintf(l, sizeof l, "%.10g,%.10g\n", (i + 0.5) * r.force_dt, r.force[i]);
+            csv += l;
+        }
+        io::write_file_atomic(dir / "force.csv", csv);
+    }
+    {
+        const auto& m = r.measured;
+        std::string csv = "time_s,raw_N,load_cell_N,filtered_N\n";
+        char l[128];
+        const std::size_t stride = std::max<std::size_t>(1, m.t.size() / 20000);
+        for (std::size_t i = 0; i < m.t.size(); i += stride) {
+            std::snprintf(l, sizeof l, "%.10g,%.10g,%.10g,%.10g\n", m.t[i], m.raw[i], m.cell[i], m.filtered[i]);
+            csv += l;
+        }
+        io::write_file_atomic(dir / "measured.csv", csv);
+        csv = "time_s,reading_N\n";
+        for (std::size_t i = 0; i < m.sample_t.size(); ++i) {
+            std::snprintf(l, sizeof l, "%.10g,%.10g\n", m.sample_t[i], m.sample_value[i]);
+            csv += l;
+        }
+        io::write_file_atomic(dir / "gauge.csv", csv);
+    }
+    // Two panels as two files: the contact force, and what the gauge shows.
+    plot::Figure f;
+    f.title = "Drop test: plate contact force";
+    f.x_axis.label = "time (ms)";
+    f.y_axis.label = "force (N)";
+    plot::Series raw;
+    raw.label = "raw contact force";
+    for (std::size_t i = 0; i < r.force.size(); ++i) {
+        raw.x.push_back(1e3 * (i + 0.5) * r.force_dt);
+        raw.y.push_back(r.force[i]);
+    }
+    f.series.push_back(raw);
+    plot::write_svg(dir / "force.svg", f);
+    plot::Figure g;
+    g.title = "Drop test: measurement chain";
+    g.x_axis.label = "time (ms)";
+    g.y_axis.label = "force (N)";
+    plot::Series cell, filt, read;
+    cell.label = "load cell";
+    filt.label = "gauge filter";
+    read.label = "gauge readings";
+    read.style = plot::Style::markers;
+    const auto& m = r.measured;
+    const std::size_t stride = std::max<std::size_t>(1, m.t.size() / 4000);
+    for (std::size_t i = 0; i < m.t.size(); i += stride) {
+        cell.x.push_back(1e3 * m.t[i]);
+        cell.y.push_back(m.cell[i]);
+        filt.x.push_back(1e3 * m.t[i]);
+        filt.y.push_back(m.filtered[i]);
+    }
+    for (std::size_t i = 0; i < m.sample_t.size(); ++i) {
+        read.x.push_back(1e3 * m.sample_t[i]);
+        read.y.push_back(m.sample_value[i]);
+    }
+    g.series = {cell, filt, read};
+    g.ref_lines.push_back(plot::RefLine::horizontal(m.peak_measured, "peak hold"));
+    plot::write_svg(dir / "measured.svg", g);
+}
+
+}  // namespace
+
+int cmd_drop(int argc, char** argv)
+{
+    std::filesystem::path file, out_override;
+    std::string height_s, orient_s, seed_s;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--output") && i + 1 < argc) out_override = argv[++i];
+        else if (!std::strcmp(argv[i], "--height") && i + 1 < argc) height_s = argv[++i];
+        else if (!std::strcmp(argv[i], "--orientation") && i + 1 < argc) orient_s = argv[++i];
+        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed_s = argv[++i];
+        else if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
+            std::cout << "usage: clamdem drop DROP.yaml [--output DIR] [--height H] [--orientation O] [--seed S]\n"
+                         "Drop test of a clam model (keys: dem/apps/clamdem/drop.cpp).\n";
+            return 0;
+        } else if (file.empty()) file = argv[i];
+        else throw InputError(std::string("clamdem drop: unexpected argument '") + argv[i] + "'");
+    }
+    if (file.empty()) throw InputError("clamdem drop: give the drop YAML file (see --help)");
+    DropInput in = read_input(file);
+    auto& s = in.s;
+    if (!out_override.empty()) in.out_dir = out_override;
+    if (!height_s.empty()) {
+        char* e = nullptr;
+        s.height = std::strtod(height_s.c_str(), &e);
+        if (*e || !(s.height >= 0.01 && s.height <= 10)) throw InputError("--height " + height_s + ": expected metres in [0.01, 10]");
+    }
+    if (!orient_s.empty()) {
+        experiments::drop_orientation(orient_s, 1);  // validates
+        s.orientation = orient_s;
+    }
+    if (!seed_s.empty()) s.seed = std::stoull(seed_s);
+    if (in.threads > 0) omp_set_num_threads(in.threads);
+    const auto wall0 = std::chrono::steady_clock::now();
+    const auto& dir = in.out_dir;
+    std::filesystem::create_directories(dir / "vtk");
+    io::write_file_atomic(dir / "drop.yaml", in.resolved);
+
+    const clam::ClamModel model = clam::read_model(in.model);
+    // First pass at a tiny step to learn the allowed one (bonds decide it).
+    double dt = in.time_step;
+    const bool auto_dt = !(dt > 0);
+    if (auto_dt) dt = 1e-12;
+    Simulation sim;
+    io::load_case(experiments::write_drop_case(model, s, in.physics_override, dt, dir), sim);
+    sim.initialise();
+    const TimeStepReport tr = sim.time_step_report();
+    if (auto_dt) {
+        dt = tr.allowed;
+        sim.settings.time_step = dt;
+        // Rewrite the case with the step used, so `clamdem run case.yaml` repeats it.
+        experiments::write_drop_case(model, s, in.physics_override, dt, dir);
+    }
+    std::cout << "clamdem drop: " << model.name << ", " << sim.particles.size() << " particles, " << sim.bonds.size()
+              << " bonds, h = " << s.height << " m (v0 = " << std::sqrt(2 * 9.81 * s.height) << " m/s), "
+              << s.orientation << ", dt = " << dt << " s (allowed " << tr.allowed << " s, " << tr.limiting << ")\n";
+
+    io::PvdSeries pvd_p(dir / "particles.pvd"), pvd_b(dir / "bonds.pvd");
+    int frame = 0;
+    const long every_vtk = in.vtk_interval > 0 ? std::max(1L, std::lround(in.vtk_interval / dt)) : 0;
+    if (every_vtk) write_vtk(sim, dir, frame++, pvd_p, pvd_b);
+    const long total = static_cast<long>(std::ceil(s.max_time / dt));
+    auto last = std::chrono::steady_clock::now();
+    const auto loop0 = last;
+    const experiments::DropResult r = experiments::run_drop(sim, s, [&](const Simulation& sm) {
+        if (every_vtk && sm.step_index() % every_vtk == 0) write_vtk(sm, dir, frame++, pvd_p, pvd_b);
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last).count() > 2.0) {
+            last = now;
+            const double el = std::chrono::duration<double>(now - loop0).count();
+            const long k = sm.step_index();
+            std::printf("  t = %.4e s  step %ld/%ld (max)  elapsed %s  remaining <= %s  broken bonds %zu\n", sm.time(),
+                        k, total, hms(el).c_str(), hms(el / k * (total - k)).c_str(), sm.break_events().size());
+            std::fflush(stdout);
+        }
+    });
+    if (every_vtk) write_vtk(sim, dir, frame++, pvd_p, pvd_b);
+    write_breaks(sim, dir / "breaks.csv");
+    write_series(dir, r);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+    io::Json j = io::Json::object();
+    j["model"] = std::filesystem::absolute(in.model).string();
+    j["height_m"] = s.height;
+    j["orientation"] = s.orientation;
+    j["seed"] = static_cast<std::int64_t>(s.seed);
+    j["particles"] = sim.particles.size();
+    j["bonds"] = sim.bonds.size();
+    j["mass_kg"] = r.mass;
+    j["time_step_s"] = dt;
+    j["steps"] = r.steps;
+    j["end_time_s"] = r.end_time;
+    j["separated"] = r.separated;
+    j["velocity_before_m_s"] = r.v_before;
+    j["velocity_after_m_s"] = r.v_after;
+    j["restitution_effective"] = r.e_eff;
+    j["impulse_N_s"] = r.impulse;
+    j["momentum_check_N_s"] = r.mass * (r.v_after - r.v_before) + r.mass * 9.81 * r.end_time;
+    j["contact"]["start_s"] = r.contact_start;
+    j["contact"]["end_s"] = r.contact_end;
+    j["contact"]["duration_s"] = r.contact_end >= 0 ? r.contact_end - r.contact_start : 0.0;
+    j["rebound_height_m"] = r.rebound_height;
+    j["peak_force"]["raw_N"] = r.measured.peak_raw;
+    j["peak_force"]["measured_N"] = r.measured.peak_measured;
+    j["peak_force"]["measured_time_s"] = r.measured.peak_measured_time;
+    j["peak_force"]["chain"]["load_cell_natural_frequency_Hz"] = s.chain.load_cell.enabled ? s.chain.load_cell.natural_frequency : 0.0;
+    j["peak_force"]["chain"]["load_cell_damping_ratio"] = s.chain.load_cell.damping_ratio;
+    j["peak_force"]["chain"]["filter_order"] = s.chain.gauge.filter_order;
+    j["peak_force"]["chain"]["cutoff_Hz"] = s.chain.gauge.cutoff;
+    j["peak_force"]["chain"]["sample_rate_Hz"] = s.chain.gauge.sample_rate;
+    for (std::size_t k = 0; k < r.broken_by_type.size(); ++k)
+        j["broken_bonds"][sim.bond_types[k].name] = r.broken_by_type[k];
+    for (int k = 0; k < clam::n_regions; ++k) j["crack_map"][clam::region_name(k)] = r.broken_shell_by_region[k];
+    j["largest_crack_m"] = r.largest_crack;
+    j["fractured"] = r.fractured;
+    j["fracture_criterion"] = "largest cluster of broken shell-shell bonds spans >= crack_length";
+    j["crack_length_m"] = s.crack_length;
+    const auto& a = r.energy_after;
+    const auto& b = r.energy_before;
+    j["energy_J"]["kinetic_before"] = b.kinetic_translational + b.kinetic_rotational;
+    j["energy_J"]["kinetic_after"] = a.kinetic_translational + a.kinetic_rotational;
+    j["energy_J"]["bond_elastic_after"] = a.bond_elastic;
+    j["energy_J"]["contact_elastic_after"] = a.contact_elastic;
+    j["energy_J"]["gravity_work"] = b.gravity_potential - a.gravity_potential;
+    j["energy_J"]["dissipated"] = a.dissipated;
+    j["wall_seconds"] = wall_s;
+    io::write_json(dir / "summary.json", j);
+    std::printf("clamdem drop: peak force raw %.4g N, measured %.4g N; impulse %.4g N s; contact %.3g ms; "
+                "e_eff %.3f; broken bonds %zu; %s; %.1f s\n",
+                r.measured.peak_raw, r.measured.peak_measured, r.impulse,
+                1e3 * (r.contact_end >= 0 ? r.contact_end - r.contact_start : 0.0), r.e_eff,
+                sim.break_events().size(), r.fractured ? "FRACTURED" : "intact", wall_s);
+    return 0;
+}
+
+}  // namespace clamdem

@@ -1,0 +1,21 @@
+#pragma once
+// Output shared by the clamdem commands: ParaView frames, break tables and
+// the progress clock.
+#include "dem/io/vtk.hpp"
+#include "dem/sim/simulation.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace clamdem {
+
+/// Writes particles_NNNNNN.vtp and bonds_NNNNNN.vtp under dir/vtk and adds
+/// them to the two .pvd series.
+void write_vtk(const dem::Simulation& s, const std::filesystem::path& dir, int frame, dem::io::PvdSeries& pp,
+               dem::io::PvdSeries& pb);
+/// breaks.csv: one row per broken bond (time, ids, position, mode, type, region, stresses).
+void write_breaks(const dem::Simulation& s, const std::filesystem::path& file);
+/// h:mm:ss.
+std::string hms(double seconds);
+
+}  // namespace clamdem

@@ -1,0 +1,1032 @@
+#include "dem/study/calibration.hpp"
+
+#include "dem/core/types.hpp"
+#include "dem/io/atomic_file.hpp"
+#include "dem/io/csv.hpp"
+#include "dem/io/errors.hpp"
+#include "dem/io/json.hpp"
+#include "dem/io/svg_plot.hpp"
+#include "dem/study/design.hpp"
+#include "dem/study/design_check.hpp"
+#include "dem/study/effects.hpp"
+#include "dem/study/input_template.hpp"
+#include "dem/study/model_fit.hpp"
+#include "dem/study/optimise.hpp"
+#include "dem/study/runner.hpp"
+#include "dem/study/steepest.hpp"
+#include "dem/study/study_plots.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace dem::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
+
+// ---- strict YAML access, as in io/config.cpp --------------------------------
+struct Y {
+    std::string file;
+    YAML::Node node;
+    std::string path;
+
+    std::string where() const
+    {
+        const auto m = node.Mark();
+        return file + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : "") + ": " + (path.empty() ? "(top)" : path);
+    }
+    [[noreturn]] void fail(const std::string& msg) const { throw InputError(where() + ": " + msg); }
+    bool has(const std::string& k) const { return node.IsMap() && node[k] && !node[k].IsNull(); }
+    Y child(const std::string& k) const { return Y{file, node[k], path.empty() ? k : path + "." + k}; }
+    Y req(const std::string& k) const
+    {
+        if (!has(k)) fail("missing required key '" + k + "'");
+        return child(k);
+    }
+    Y item(std::size_t i) const { return Y{file, node[i], path + "[" + std::to_string(i) + "]"}; }
+    std::size_t size() const { return node.size(); }
+    void keys(std::initializer_list<const char*> valid) const
+    {
+        if (!node.IsMap()) fail("expected a mapping of keys");
+        std::set<std::string> ok(valid.begin(), valid.end());
+        for (const auto& kv : node) {
+            const std::string k = kv.first.as<std::string>();
+            if (!ok.count(k)) {
+                std::string l;
+                for (const auto* v : valid) l += (l.empty() ? "" : ", ") + std::string(v);
+                Y{file, kv.first, path.empty() ? k : path + "." + k}.fail("unknown key '" + k + "'; valid keys: " + l);
+            }
+        }
+    }
+    double num(double lo = -HUGE_VAL, double hi = HUGE_VAL) const
+    {
+        double v = 0;
+        try {
+            v = node.as<double>();
+        } catch (const YAML::Exception&) {
+            fail("expected a number");
+        }
+        if (!std::isfinite(v) || v < lo || v > hi) {
+            std::ostringstream m;
+            m << "value " << v << " is outside the accepted range [" << lo << ", " << hi << "]";
+            fail(m.str());
+        }
+        return v;
+    }
+    int integer(int lo, int hi) const
+    {
+        const double v = num(lo, hi);
+        if (v != std::floor(v)) fail("expected an integer");
+        return static_cast<int>(v);
+    }
+    std::string str() const
+    {
+        if (!node.IsScalar()) fail("expected a text value");
+        return node.as<std::string>();
+    }
+    std::string choice(std::initializer_list<const char*> valid) const
+    {
+        const std::string v = str();
+        std::string l;
+        for (const auto* o : valid) {
+            if (v == o) return v;
+            l += (l.empty() ? "" : ", ") + std::string(o);
+        }
+        fail("'" + v + "' is not one of: " + l);
+    }
+    bool boolean() const
+    {
+        try {
+            return node.as<bool>();
+        } catch (const YAML::Exception&) {
+            fail("expected true or false");
+        }
+    }
+    std::vector<std::string> strings() const
+    {
+        if (!node.IsSequence()) fail("expected a list");
+        std::vector<std::string> o;
+        for (std::size_t i = 0; i < node.size(); ++i) o.push_back(item(i).str());
+        return o;
+    }
+};
+
+// ---- the study ---------------------------------------------------------------
+struct Response {
+    std::string name = "response", unit;
+    fs::path base;
+    std::string base_text;
+    std::vector<std::pair<std::string, double>> set;
+    std::string input_file = "input.yaml";
+    std::vector<std::string> command;
+    std::string observable;
+    int parallel = 1, threads_per_job = 0;
+    double timeout = 0;
+    fs::path cache;
+    bool runnable() const { return !command.empty(); }
+};
+
+struct StudyFactor {
+    Factor f;
+    std::vector<std::string> keys;
+    double fixed = nan_v;
+    double fixed_value() const { return std::isfinite(fixed) ? fixed : f.to_actual(0); }
+};
+
+struct Stage {
+    std::string name, type;
+    Y y;
+};
+
+struct Study {
+    std::string name;
+    fs::path file, dir, out;
+    double target = nan_v, target_unc = 0;
+    std::string target_unit;
+    std::vector<StudyFactor> factors;
+    Response response;
+    std::vector<Stage> stages;
+
+    std::size_t factor_index(const Y& at, const std::string& n) const
+    {
+        std::string l;
+        for (std::size_t i = 0; i < factors.size(); ++i) {
+            if (factors[i].f.name == n) return i;
+            l += (l.empty() ? "" : ", ") + factors[i].f.name;
+        }
+        at.fail("unknown factor '" + n + "'; factors: " + l);
+    }
+};
+
+std::string read_text(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw InputError(p.string() + ": cannot be read");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+Study parse_study(const fs::path& file)
+{
+    Study s;
+    s.file = fs::absolute(file);
+    s.dir = s.file.parent_path();
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(s.file.string());
+    } catch (const YAML::BadFile&) {
+        throw InputError(file.string() + ": cannot be read");
+    } catch (const YAML::Exception& e) {
+        throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+    const Y top{file.string(), root, ""};
+    top.keys({"name", "output", "target", "factors", "response", "stages"});
+    s.name = top.has("name") ? top.child("name").str() : s.file.stem().string();
+    s.out = s.dir / (top.has("output") ? top.child("output").str() : s.file.stem().string() + "_results");
+    {
+        const Y t = top.req("target");
+        t.keys({"value", "uncertainty", "unit"});
+        s.target = t.req("value").num();
+        if (s.target == 0) t.child("value").fail("the target must not be 0 (the error is relative to it)");
+        if (t.has("uncertainty")) s.target_unc = t.child("uncertainty").num(0);
+        if (t.has("unit")) s.target_unit = t.child("unit").str();
+    }
+    const Y fl = top.req("factors");
+    if (!fl.node.IsSequence() || fl.size() == 0) fl.fail("expected a non-empty list of factors");
+    for (std::size_t i = 0; i < fl.size(); ++i) {
+        const Y f = fl.item(i);
+        f.keys({"name", "key", "keys", "low", "high", "fixed", "coding", "unit"});
+        StudyFactor sf;
+        sf.f.name = f.req("name").str();
+        for (const auto& o : s.factors)
+            if (o.f.name == sf.f.name) f.child("name").fail("duplicate factor name '" + sf.f.name + "'");
+        sf.f.low = f.req("low").num();
+        sf.f.high = f.req("high").num();
+        if (f.has("coding")) sf.f.coding = f.child("coding").choice({"linear", "log"}) == "log" ? Coding::log : Coding::linear;
+        if (f.has("unit")) sf.f.unit = f.child("unit").str();
+        if (f.has("key")) sf.keys.push_back(f.child("key").str());
+        if (f.has("keys")) {
+            for (const auto& k : f.child("keys").strings()) sf.keys.push_back(k);
+        }
+        if (f.has("fixed")) sf.fixed = f.child("fixed").num();
+        try {
+            sf.f.check();
+        } catch (const std::invalid_argument& e) {
+            f.fail(e.what());
+        }
+        sf.f.key = sf.keys.empty() ? "" : sf.keys[0];
+        s.factors.push_back(sf);
+    }
+    if (top.has("response")) {
+        const Y r = top.child("response");
+        r.keys({"name", "unit", "base", "set", "input_file", "command", "observable", "parallel", "threads_per_job",
+                "timeout", "cache"});
+        Response& R = s.response;
+        if (r.has("name")) R.name = r.child("name").str();
+        if (r.has("unit")) R.unit = r.child("unit").str();
+        if (r.has("command")) {
+            R.command = r.child("command").strings();
+            if (R.command.empty()) r.child("command").fail("the command is empty");
+            R.observable = r.req("observable").str();
+            // A program given with a relative path is relative to the study file.
+            if (R.command[0].find('/') != std::string::npos && fs::path(R.command[0]).is_relative())
+                R.command[0] = (s.dir / R.command[0]).lexically_normal().string();
+        }
+        if (r.has("base")) {
+            R.base = s.dir / r.child("base").str();
+            R.base_text = read_text(R.base);
+        }
+        if (r.has("set")) {
+            const Y st = r.child("set");
+            if (!st.node.IsMap()) st.fail("expected a mapping PATH: VALUE");
+            for (const auto& kv : st.node) R.set.emplace_back(kv.first.as<std::string>(), st.child(kv.first.as<std::string>()).num());
+        }
+        if (r.has("input_file")) R.input_file = r.child("input_file").str();
+        if (r.has("parallel")) R.parallel = r.child("parallel").integer(1, 1024);
+        if (r.has("threads_per_job")) R.threads_per_job = r.child("threads_per_job").integer(0, 1024);
+        if (r.has("timeout")) R.timeout = r.child("timeout").num(0);
+        R.cache = s.out / (r.has("cache") ? r.child("cache").str() : "cache");
+        if (R.runnable())
+            for (const auto& f : s.factors)
+                if (f.keys.empty() && !R.base_text.empty())
+                    r.fail("factor '" + f.f.name + "' has no model key, so runs cannot set it (give key: PATH)");
+    }
+    const Y st = top.req("stages");
+    if (!st.node.IsSequence() || st.size() == 0) st.fail("expected a non-empty list of stages");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+        const Y g = st.item(i);
+        Stage sg{g.req("name").str(), g.req("type").choice({"pb", "factorial", "steepest", "bbd", "ccd", "optimise", "verify"}), g};
+        if (!names.insert(sg.name).second) g.child("name").fail("duplicate stage name '" + sg.name + "'");
+        static const std::map<std::string, std::vector<const char*>> valid = {
+            {"pb", {"name", "type", "factors", "runs", "table", "units", "response_column", "corrections", "allow_design_errors"}},
+            {"factorial", {"name", "type", "factors", "generators", "table", "units", "response_column", "corrections", "allow_design_errors", "box"}},
+            {"steepest", {"name", "type", "from", "factors", "steps", "step", "direction", "clamp", "table", "units", "response_column"}},
+            {"bbd", {"name", "type", "factors", "centre_points", "box", "box_from", "table", "units", "response_column", "corrections", "allow_design_errors"}},
+            {"ccd", {"name", "type", "factors", "centre_points", "alpha", "box", "box_from", "table", "units", "response_column", "corrections", "allow_design_errors"}},
+            {"optimise", {"name", "type", "from"}},
+            {"verify", {"name", "type", "from"}}};
+        const auto& v = valid.at(sg.type);
+        std::set<std::string> ok(v.begin(), v.end());
+        for (const auto& kv : g.node) {
+            const std::string k = kv.first.as<std::string>();
+            if (!ok.count(k)) {
+                std::string l;
+                for (const auto* o : v) l += (l.empty() ? "" : ", ") + std::string(o);
+                Y{g.file, kv.first, g.path + "." + k}.fail("unknown key '" + k + "' for a " + sg.type + " stage; valid keys: " + l);
+            }
+        }
+        s.stages.push_back(sg);
+    }
+    return s;
+}
+
+// ---- per-stage state -------------------------------------------------------------
+struct State {
+    std::string type;
+    std::vector<std::size_t> fidx;  // study factor indices varied by the stage
+    std::vector<Factor> box;        // their coding (low/high) in this stage
+    Rows coded;
+    std::vector<double> y;
+    std::vector<int> labels;
+    std::optional<EffectsAnalysis> effects;
+    std::optional<ModelFit> fit;
+    std::optional<SteepestPath> path;
+    std::size_t best = 0;
+    std::vector<std::vector<double>> actual;  // rows in actual units
+    std::optional<OptimumResult> opt;
+    std::vector<double> opt_actual;
+};
+
+std::string fmt(double v, int sig = 4)
+{
+    if (!std::isfinite(v)) return std::isnan(v) ? "" : (v > 0 ? "inf" : "-inf");
+    char b[48];
+    std::snprintf(b, sizeof b, "%.*g", sig, v);
+    return b;
+}
+
+std::string fmt_p(double p)
+{
+    if (!std::isfinite(p)) return "";
+    if (p < 1e-4) return "< 0.0001";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4f", p);
+    return b;
+}
+
+class Calibration {
+public:
+    Calibration(Study s, const CalibrateOptions& o, std::ostream& log) : s_(std::move(s)), opt_(o), log_(log) {}
+
+    int run()
+    {
+        fs::create_directories(s_.out);
+        md_ << "# Calibration report: " << s_.name << "\n\n"
+            << "Study file: `" << s_.file.string() << "`  \n"
+            << "Target: " << fmt(s_.target) << " " << s_.target_unit << " (uncertainty " << fmt(s_.target_unc) << ")  \n"
+            << "Response: " << s_.response.name << (s_.response.unit.empty() ? "" : " (" + s_.response.unit + ")")
+            << "; the error minimised is e = |F_exp - F_sim| / F_exp.\n\n## Factors\n\n"
+            << "| factor | coding | low (-1) | high (+1) | fixed value when not varied | model key(s) |\n|---|---|---|---|---|---|\n";
+        for (const auto& f : s_.factors) {
+            std::string k;
+            for (const auto& kk : f.keys) k += (k.empty() ? "" : ", ") + ("`" + kk + "`");
+            md_ << "| " << f.f.name << " | " << to_string(f.f.coding) << " | " << fmt(f.f.low) << " | " << fmt(f.f.high) << " | "
+                << fmt(f.fixed_value()) << " | " << k << " |\n";
+        }
+        md_ << "\n";
+        for (const auto& st : s_.stages) {
+            log_ << "== stage '" << st.name << "' (" << st.type << ")\n";
+            md_ << "## Stage `" << st.name << "` (" << st.type << ")\n\n";
+            const fs::path dir = s_.out / st.name;
+            fs::create_directories(dir);
+            State S;
+            S.type = st.type;
+            if (st.type == "pb" || st.type == "factorial") screening(st, S, dir);
+            else if (st.type == "steepest") steepest(st, S, dir);
+            else if (st.type == "bbd" || st.type == "ccd") surface(st, S, dir);
+            else if (st.type == "optimise") optimise(st, S, dir);
+            else verify(st, S, dir);
+            states_[st.name] = std::move(S);
+        }
+        io::write_file_atomic(s_.out / "report.md", md_.str());
+        log_ << "report: " << (s_.out / "report.md").string() << "\n";
+        return 0;
+    }
+
+private:
+    // Factors of a stage (default: all), with their stage box.
+    void stage_factors(const Stage& st, State& S)
+    {
+        if (st.y.has("factors")) {
+            const Y fy = st.y.child("factors");
+            for (const auto& n : fy.strings()) S.fidx.push_back(s_.factor_index(fy, n));
+        } else {
+            for (std::size_t i = 0; i < s_.factors.size(); ++i) S.fidx.push_back(i);
+        }
+        for (auto i : S.fidx) S.box.push_back(s_.factors[i].f);
+        if (st.y.has("box")) {
+            const Y b = st.y.child("box");
+            if (!b.node.IsMap()) b.fail("expected {FACTOR: [low, high]}");
+            for (const auto& kv : b.node) {
+                const std::string n = kv.first.as<std::string>();
+                const Y e = b.child(n);
+                const std::size_t fi = s_.factor_index(b, n);
+                auto it = std::find(S.fidx.begin(), S.fidx.end(), fi);
+                if (it == S.fidx.end()) e.fail("factor '" + n + "' is not varied by this stage");
+                if (!e.node.IsSequence() || e.size() != 2) e.fail("expected [low, high]");
+                Factor& f = S.box[it - S.fidx.begin()];
+                f.low = e.item(0).num();
+                f.high = e.item(1).num();
+                try {
+                    f.check();
+                } catch (const std::invalid_argument& x) {
+                    e.fail(x.what());
+                }
+            }
+        }
+        if (st.y.has("box_from")) {
+            const Y bf = st.y.child("box_from");
+            const State& P = from(bf, {"steepest"});
+            // Centre = the best path point, -1/+1 = its neighbours on the path.
+            const std::size_t n = P.actual.size();
+            const std::size_t b = P.best;
+            const std::size_t lo = b == 0 ? 0 : b - 1, hi = b + 1 >= n ? n - 1 : b + 1;
+            if (b == 0 || b + 1 == n)
+                log_ << "warning: the best point of '" << bf.str() << "' is at the end of the path; the box is one-sided\n";
+            for (std::size_t k = 0; k < S.fidx.size(); ++k) {
+                auto it = std::find(P.fidx.begin(), P.fidx.end(), S.fidx[k]);
+                if (it == P.fidx.end()) continue;  // not on the path: keep its range
+                const std::size_t c = it - P.fidx.begin();
+                S.box[k].low = std::min(P.actual[lo][c], P.actual[hi][c]);
+                S.box[k].high = std::max(P.actual[lo][c], P.actual[hi][c]);
+                if (!(S.box[k].low < S.box[k].high)) {
+                    // The neighbours coincide (a path stopped at a bound): one path
+                    // step (at least 0.2 coded) either side of the best point.
+                    const double w = std::max(P.path ? P.path->step * std::abs(P.path->direction[c]) : 0.0, 0.2);
+                    const double cb = P.coded[b][c];
+                    S.box[k].low = P.box[c].to_actual(cb - w);
+                    S.box[k].high = P.box[c].to_actual(cb + w);
+                    log_ << "warning: " << S.box[k].name << ": the path points around the best one coincide; box "
+                         << S.box[k].low << " .. " << S.box[k].high << "\n";
+                }
+                try {
+                    S.box[k].check();
+                } catch (const std::invalid_argument& e) {
+                    bf.fail(std::string("the box from the path is not usable: ") + e.what());
+                }
+            }
+        }
+    }
+
+    const State& from(const Y& at, std::initializer_list<const char*> types) const
+    {
+        const std::string n = at.str();
+        const auto it = states_.find(n);
+        if (it == states_.end()) at.fail("no earlier stage named '" + n + "'");
+        for (const auto* t : types)
+            if (it->second.type == t) return it->second;
+        at.fail("stage '" + n + "' is a " + it->second.type + " stage, which cannot be used here");
+    }
+
+    std::vector<std::string> names(const State& S) const
+    {
+        std::vector<std::string> n;
+        for (const auto& f : S.box) n.push_back(f.name);
+        return n;
+    }
+
+    // Reads a table (design + response) for the stage factors.
+    void load_table(const Stage& st, State& S)
+    {
+        const Y ty = st.y.child("table");
+        const fs::path p = s_.dir / ty.str();
+        io::CsvTable t;
+        try {
+            t = io::read_csv_numeric(p);
+        } catch (const std::exception& e) {
+            ty.fail(e.what());
+        }
+        const bool actual = st.y.has("units") && st.y.child("units").choice({"coded", "actual"}) == "actual";
+        const std::string rc = st.y.has("response_column") ? st.y.child("response_column").str() : s_.response.name;
+        std::vector<std::size_t> cols;
+        try {
+            for (const auto& f : S.box) cols.push_back(t.column_index(f.name));
+            const std::size_t ry = t.column_index(rc);
+            const bool has_run = std::find(t.header.begin(), t.header.end(), "run") != t.header.end();
+            for (std::size_t i = 0; i < t.rows.size(); ++i) {
+                std::vector<double> x;
+                for (std::size_t k = 0; k < cols.size(); ++k) {
+                    const double v = t.rows[i][cols[k]];
+                    x.push_back(actual ? S.box[k].to_coded(v) : v);
+                }
+                S.coded.push_back(x);
+                S.y.push_back(t.rows[i][ry]);
+                S.labels.push_back(has_run ? static_cast<int>(t.rows[i][t.column_index("run")]) : static_cast<int>(i + 1));
+            }
+        } catch (const io::IoError& e) {
+            ty.fail(e.what());
+        }
+        log_ << "table " << p.string() << ": " << S.coded.size() << " runs, response column '" << rc << "'\n";
+        md_ << "Design and responses read from `" << ty.str() << "` (" << S.coded.size() << " runs, "
+            << (actual ? "actual" : "coded") << " units, response column `" << rc << "`).\n\n";
+        if (st.y.has("corrections")) {
+            const Y cy = st.y.child("corrections");
+            if (!cy.node.IsSequence()) cy.fail("expected a list of {run, coded}");
+            md_ << "Corrections applied before the analysis:\n\n";
+            for (std::size_t i = 0; i < cy.size(); ++i) {
+                const Y c = cy.item(i);
+                c.keys({"run", "coded", "response", "note"});
+                const int run = c.req("run").integer(-1000000, 1000000);
+                const auto it = std::find(S.labels.begin(), S.labels.end(), run);
+                if (it == S.labels.end()) c.child("run").fail("no run " + std::to_string(run) + " in the table");
+                const std::size_t r = it - S.labels.begin();
+                const std::string before = format_point(S.coded[r]);
+                if (c.has("coded")) {
+                    const Y cc = c.child("coded");
+                    if (!cc.node.IsSequence() || cc.size() != S.box.size())
+                        cc.fail("expected " + std::to_string(S.box.size()) + " coded values (" + join(names(S)) + ")");
+                    for (std::size_t k = 0; k < S.box.size(); ++k) S.coded[r][k] = cc.item(k).num(-10, 10);
+                }
+                if (c.has("response")) S.y[r] = c.child("response").num();
+                md_ << "- run " << run << ": " << before << " -> " << format_point(S.coded[r])
+                    << (c.has("note") ? " (" + c.child("note").str() + ")" : "") << "\n";
+                log_ << "correction: run " << run << " " << before << " -> " << format_point(S.coded[r]) << "\n";
+            }
+            md_ << "\n";
+        }
+    }
+
+    static std::string join(const std::vector<std::string>& v)
+    {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+        return s;
+    }
+
+    // Runs the model at actual rows of the stage factors; returns the responses.
+    std::vector<double> evaluate(const std::string& stage, const State& S, const Rows& actual_rows,
+                                 std::vector<fs::path>* dirs = nullptr)
+    {
+        const Response& R = s_.response;
+        if (!R.runnable())
+            throw InputError(s_.file.string() + ": stage '" + stage +
+                             "' has no table, so it must run the model, but response.command is not set");
+        std::vector<Job> jobs;
+        for (std::size_t r = 0; r < actual_rows.size(); ++r) {
+            std::vector<std::pair<std::string, double>> vals = R.set;
+            for (std::size_t i = 0; i < s_.factors.size(); ++i) {
+                const auto it = std::find(S.fidx.begin(), S.fidx.end(), i);
+                const double v = it == S.fidx.end() ? s_.factors[i].fixed_value() : actual_rows[r][it - S.fidx.begin()];
+                for (const auto& k : s_.factors[i].keys) vals.emplace_back(k, v);
+            }
+            Job j;
+            j.name = stage + "/" + std::to_string(r + 1);
+            j.input_file = R.input_file;
+            if (!R.base_text.empty()) {
+                j.input_text = substitute_yaml(R.base_text, R.base.string(), vals);
+            } else {
+                // No template: the values as a flat YAML mapping of key: value.
+                for (const auto& [k, v] : vals) j.input_text += k + ": " + fmt(v, 17) + "\n";
+            }
+            j.command = R.command;
+            jobs.push_back(j);
+        }
+        RunnerOptions ro;
+        ro.cache_dir = R.cache;
+        ro.parallel = opt_.parallel > 0 ? opt_.parallel : R.parallel;
+        ro.threads_per_job = R.threads_per_job;
+        ro.timeout_s = R.timeout;
+        ro.progress = opt_.quiet ? nullptr : &log_;
+        ro.label = stage;
+        const auto res = run_jobs(jobs, ro);
+        const std::string fail = failure_report(res);
+        if (!fail.empty()) throw std::runtime_error("stage '" + stage + "': " + fail);
+        std::vector<double> y;
+        for (const auto& r : res) {
+            double v = nan_v;
+            try {
+                v = json_at_path(r.summary, R.observable).as_double();
+            } catch (const std::exception& e) {
+                throw std::runtime_error("stage '" + stage + "', run '" + r.name + "' (" + (r.dir / "summary.json").string() +
+                                         "): " + e.what());
+            }
+            y.push_back(v);
+            if (dirs) dirs->push_back(r.dir);
+        }
+        return y;
+    }
+
+    void design_or_table(const Stage& st, State& S, const Design& d)
+    {
+        if (st.y.has("table")) {
+            load_table(st, S);
+        } else {
+            S.coded = d.coded;
+            for (std::size_t i = 0; i < d.coded.size(); ++i) S.labels.push_back(static_cast<int>(i + 1));
+            const Rows act = to_actual(S.box, S.coded);
+            std::vector<fs::path> dirs;
+            S.y = evaluate(st.name, S, act, &dirs);
+            dirs_ = dirs;
+            md_ << "Design generated: " << d.kind << ", " << d.coded.size() << " runs, run by `" << join(s_.response.command)
+                << "` (observable `" << s_.response.observable << "`).\n\n";
+        }
+        S.actual = to_actual(S.box, S.coded);
+    }
+
+    void check_or_stop(const Stage& st, const DesignCheck& c)
+    {
+        log_ << c.report();
+        md_ << "Design check:\n\n";
+        if (c.issues.empty()) md_ << "- no problems found\n";
+        for (const auto& i : c.issues) md_ << "- **" << i.severity << "**: " << i.message << "\n";
+        md_ << "\n";
+        if (!c.ok()) {
+            const bool allow = st.y.has("allow_design_errors") && st.y.child("allow_design_errors").boolean();
+            if (!allow)
+                throw std::runtime_error("stage '" + st.name + "': the table is not a valid design:\n" + c.report() +
+                                         "Fix the table, give `corrections: [{run: N, coded: [...]}]`, or set "
+                                         "`allow_design_errors: true` to analyse it as it is.");
+            log_ << "warning: stage '" << st.name << "': analysing despite the design errors (allow_design_errors)\n";
+        }
+    }
+
+    void write_design_csv(const fs::path& p, const State& S, const std::vector<double>* extra = nullptr,
+                          const char* extra_name = nullptr)
+    {
+        std::ostringstream o;
+        o << "run";
+        for (const auto& f : S.box) o << "," << f.name << "_coded";
+        for (const auto& f : S.box) o << "," << f.name << "_actual";
+        o << "," << s_.response.name;
+        if (extra) o << "," << extra_name;
+        o << ",relative_error\n";
+        for (std::size_t i = 0; i < S.coded.size(); ++i) {
+            o << S.labels[i];
+            for (double v : S.coded[i]) o << "," << fmt(v, 6);
+            for (double v : S.actual[i]) o << "," << fmt(v, 6);
+            o << "," << fmt(S.y[i], 8);
+            if (extra) o << "," << fmt((*extra)[i], 8);
+            o << "," << fmt(relative_error(S.y[i], s_.target), 6) << "\n";
+        }
+        io::write_file_atomic(p, o.str());
+    }
+
+    void design_table_md(const State& S)
+    {
+        md_ << "| run |";
+        for (const auto& f : S.box) md_ << " " << f.name << " coded | " << f.name << " actual |";
+        md_ << " " << s_.response.name << " | e |\n|---|";
+        for (std::size_t k = 0; k < S.box.size(); ++k) md_ << "---|---|";
+        md_ << "---|---|\n";
+        for (std::size_t i = 0; i < S.coded.size(); ++i) {
+            md_ << "| " << S.labels[i] << " |";
+            for (std::size_t k = 0; k < S.box.size(); ++k) md_ << " " << fmt(S.coded[i][k]) << " | " << fmt(S.actual[i][k]) << " |";
+            md_ << " " << fmt(S.y[i]) << " | " << fmt(relative_error(S.y[i], s_.target), 3) << " |\n";
+        }
+        md_ << "\n";
+    }
+
+    io::Json factors_json(const State& S)
+    {
+        io::Json a = io::Json::array();
+        for (const auto& f : S.box) {
+            io::Json j = io::Json::object();
+            j["name"] = f.name;
+            j["coding"] = to_string(f.coding);
+            j["low"] = f.low;
+            j["high"] = f.high;
+            j["unit"] = f.unit;
+            a.push_back(j);
+        }
+        return a;
+    }
+
+    static io::Json num_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(); }
+
+    // ---- pb / factorial ------------------------------------------------------------
+    void screening(const Stage& st, State& S, const fs::path& dir)
+    {
+        stage_factors(st, S);
+        const int k = static_cast<int>(S.fidx.size());
+        Design d;
+        if (st.type == "pb") {
+            const int runs = st.y.has("runs") ? st.y.child("runs").integer(12, 24) : 12;
+            try {
+                d = plackett_burman(runs, k);
+            } catch (const std::invalid_argument& e) {
+                (st.y.has("runs") ? st.y.child("runs") : st.y).fail(e.what());
+            }
+        } else {
+            try {
+                d = st.y.has("generators") ? fractional_factorial(k, st.y.child("generators").strings()) : full_factorial(k);
+            } catch (const std::invalid_argument& e) {
+                st.y.fail(e.what());
+            }
+            if (!d.defining_relation.empty())
+                md_ << "Fractional factorial, resolution " << d.resolution << ", defining relation " << d.defining_relation << ".\n\n";
+        }
+        design_or_table(st, S, d);
+        DesignCheck c = check_two_level(S.coded, S.labels, names(S));
+        check_model_rank(c, S.coded, linear_terms(k), names(S));
+        check_or_stop(st, c);
+        S.effects = main_effects(S.coded, S.y, names(S));
+        const auto& a = *S.effects;
+        write_design_csv(dir / "design.csv", S);
+        md_ << "Main effects (coded -1/+1; error from " << a.df_error << " df"
+            << (st.type == "pb" ? ", the unused Plackett-Burman columns" : "") << "; t crit " << fmt(a.t_crit) << "):\n\n"
+            << "| rank | factor | low | high | effect | coefficient | se(effect) | t | p | contribution % |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|\n";
+        std::ostringstream csv;
+        csv << "rank,factor,low_actual,high_actual,effect,coefficient,se_effect,t,p,contribution_percent\n";
+        io::Json ej = io::Json::array();
+        for (auto j : a.by_size) {
+            const auto& e = a.effects[j];
+            md_ << "| " << e.rank << " | " << e.factor << " | " << fmt(S.box[j].low) << " | " << fmt(S.box[j].high) << " | "
+                << fmt(e.effect) << " | " << fmt(e.coefficient) << " | " << fmt(e.se) << " | " << fmt(e.t) << " | "
+                << fmt_p(e.p) << " | " << fmt(e.contribution_percent, 3) << " |\n";
+            csv << e.rank << "," << e.factor << "," << fmt(S.box[j].low, 10) << "," << fmt(S.box[j].high, 10) << ","
+                << fmt(e.effect, 10) << "," << fmt(e.coefficient, 10) << "," << fmt(e.se, 10) << "," << fmt(e.t, 10) << ","
+                << fmt(e.p, 10) << "," << fmt(e.contribution_percent, 6) << "\n";
+            io::Json o = io::Json::object();
+            o["rank"] = e.rank;
+            o["factor"] = e.factor;
+            o["effect"] = e.effect;
+            o["coefficient"] = e.coefficient;
+            o["se_effect"] = num_or_null(e.se);
+            o["t"] = num_or_null(e.t);
+            o["p"] = num_or_null(e.p);
+            o["contribution_percent"] = e.contribution_percent;
+            ej.push_back(o);
+        }
+        std::string order;
+        for (auto j : a.by_size) order += (order.empty() ? "" : ", ") + a.effects[j].factor;
+        md_ << "\nRanking by |effect|: " << order << ".\n\n![Pareto chart](" << st_rel(st, "pareto.svg") << ")\n\n";
+        log_ << "ranking by |effect|: " << order << "\n";
+        design_table_md(S);
+        io::write_file_atomic(dir / "effects.csv", csv.str());
+        io::Json j = io::Json::object();
+        j["stage"] = st.name;
+        j["type"] = st.type;
+        j["factors"] = factors_json(S);
+        j["df_error"] = a.df_error;
+        j["mse"] = num_or_null(a.mse);
+        j["t_crit"] = a.t_crit;
+        j["effects"] = ej;
+        j["design_check"] = check_json(c);
+        io::write_json(dir / "analysis.json", j);
+        plot::write_svg(dir / "pareto.svg", pareto_figure(a, "Pareto chart of effects: " + st.name));
+    }
+
+    std::string st_rel(const Stage& st, const std::string& f) { return st.name + "/" + f; }
+
+    static io::Json check_json(const DesignCheck& c)
+    {
+        io::Json a = io::Json::array();
+        for (const auto& i : c.issues) {
+            io::Json o = io::Json::object();
+            o["kind"] = i.kind;
+            o["severity"] = i.severity;
+            o["message"] = i.message;
+            a.push_back(o);
+        }
+        return a;
+    }
+
+    // ---- steepest ascent / descent ----------------------------------------------------
+    void steepest(const Stage& st, State& S, const fs::path& dir)
+    {
+        const State* P = st.y.has("from") ? &from(st.y.child("from"), {"pb", "factorial"}) : nullptr;
+        stage_factors(st, S);
+        const int steps = st.y.has("steps") ? st.y.child("steps").integer(1, 100) : 5;
+        const double step = st.y.has("step") ? st.y.child("step").num(1e-6, 100) : 1.0;
+        if (P) {
+            std::vector<double> b;
+            for (auto fi : S.fidx) {
+                auto it = std::find(P->fidx.begin(), P->fidx.end(), fi);
+                if (it == P->fidx.end())
+                    st.y.child("factors").fail("factor '" + s_.factors[fi].f.name + "' was not in stage '" + st.y.child("from").str() + "'");
+                b.push_back(P->effects->effects[it - P->fidx.begin()].coefficient);
+            }
+            const std::string dirn = st.y.has("direction") ? st.y.child("direction").choice({"auto", "ascent", "descent"}) : "auto";
+            const double centre = P->effects->fit.coef[0].estimate;
+            const bool ascent = dirn == "auto" ? direction_for_target(centre, s_.target) : dirn == "ascent";
+            // From the centre of the screening box, in its coded units.
+            std::vector<Factor> pbox;
+            for (auto fi : S.fidx) pbox.push_back(P->box[std::find(P->fidx.begin(), P->fidx.end(), fi) - P->fidx.begin()]);
+            S.box = pbox;
+            S.path = steepest_path(names(S), b, ascent, step, steps, std::vector<double>(b.size(), 0.0));
+            // By default the path stays inside the screening box (the parameter ranges,
+            // which keep stiffnesses and strengths physical): a coordinate that would
+            // leave it stops at the bound.
+            const bool clamp = !st.y.has("clamp") || st.y.child("clamp").boolean();
+            if (clamp)
+                for (auto& x : S.path->coded)
+                    for (double& v : x) v = std::clamp(v, -1.0, 1.0);
+            md_ << "Path: " << S.path->description() << ". Direction "
+                << (dirn == "auto" ? std::string("chosen automatically: the screening mean ") + fmt(centre) +
+                                         (ascent ? " is below" : " is above") + " the target"
+                                   : "given") << ".\n\n";
+            log_ << S.path->description() << "\n";
+        }
+        if (st.y.has("table")) {
+            load_table(st, S);
+        } else {
+            if (!P) st.y.fail("a steepest stage needs `from: STAGE` (to compute the path) or a `table`");
+            S.coded = S.path->coded;
+            for (std::size_t i = 0; i < S.coded.size(); ++i) S.labels.push_back(static_cast<int>(i + 1));
+            S.y = evaluate(st.name, S, to_actual(S.box, S.coded));
+        }
+        S.actual = to_actual(S.box, S.coded);
+        std::vector<double> e;
+        for (double v : S.y) e.push_back(relative_error(v, s_.target));
+        S.best = std::min_element(e.begin(), e.end()) - e.begin();
+        write_design_csv(dir / "path.csv", S);
+        design_table_md(S);
+        md_ << "Smallest error: run " << S.labels[S.best] << ", e = " << fmt(100 * e[S.best], 3) << " %"
+            << ". A following response-surface stage with `box_from: " << st.name
+            << "` is centred there, with the neighbouring path points as -1 and +1.\n\n"
+            << "![path](" << st_rel(st, "path.svg") << ")\n\n";
+        log_ << "best path point: run " << S.labels[S.best] << " (e = " << fmt(100 * e[S.best], 3) << " %)\n";
+        plot::Figure f;
+        f.title = "Path: " + st.name;
+        f.x_axis.label = "run on the path";
+        f.y_axis.label = "relative error e (%)";
+        plot::Series se;
+        for (std::size_t i = 0; i < e.size(); ++i) {
+            se.x.push_back(S.labels[i]);
+            se.y.push_back(100 * e[i]);
+        }
+        se.style = plot::Style::line_markers;
+        se.label = "e = |F_exp - F_sim| / F_exp";
+        f.series.push_back(se);
+        plot::write_svg(dir / "path.svg", f);
+        io::Json j = io::Json::object();
+        j["stage"] = st.name;
+        j["type"] = "steepest";
+        j["factors"] = factors_json(S);
+        if (S.path) {
+            j["description"] = S.path->description();
+            io::Json d = io::Json::array();
+            for (double v : S.path->direction) d.push_back(v);
+            j["direction_coded"] = d;
+            j["step_coded"] = S.path->step;
+            j["ascent"] = S.path->ascent;
+        }
+        j["best_run"] = S.labels[S.best];
+        j["best_relative_error"] = e[S.best];
+        io::Json best = io::Json::object();
+        for (std::size_t k = 0; k < S.box.size(); ++k) best[S.box[k].name] = S.actual[S.best][k];
+        j["best_actual"] = best;
+        io::write_json(dir / "analysis.json", j);
+    }
+
+    // ---- bbd / ccd -------------------------------------------------------------------
+    void surface(const Stage& st, State& S, const fs::path& dir)
+    {
+        stage_factors(st, S);
+        const int k = static_cast<int>(S.fidx.size());
+        const int nc = st.y.has("centre_points") ? st.y.child("centre_points").integer(0, 100) : 3;
+        Design d;
+        try {
+            if (st.type == "bbd")
+                d = box_behnken(k, nc);
+            else
+                d = central_composite(k,
+                                      st.y.has("alpha") && st.y.child("alpha").choice({"face_centred", "rotatable"}) == "rotatable"
+                                          ? CcdType::rotatable
+                                          : CcdType::face_centred,
+                                      nc);
+        } catch (const std::invalid_argument& e) {
+            st.y.fail(e.what());
+        }
+        design_or_table(st, S, d);
+        const auto terms = quadratic_terms(k);
+        DesignCheck c = check_against(S.coded, d, st.y.has("centre_points") ? nc : -1, S.labels, names(S));
+        check_model_rank(c, S.coded, terms, names(S));
+        check_or_stop(st, c);
+        S.fit = fit_model(S.coded, S.y, terms, names(S));
+        const ModelFit& m = *S.fit;
+        write_design_csv(dir / "design.csv", S, &m.fitted, "predicted");
+        const auto act = m.actual_coefficients(S.box);
+        bool any_log = false;
+        for (const auto& f : S.box) any_log |= f.coding == Coding::log;
+        md_ << "Full quadratic model in coded units (and actual units" << (any_log ? "; log-coded factors in log10" : "")
+            << "):\n\n| term | coefficient (coded) | se | t | p | 95% CI | VIF | coefficient (actual) |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+        std::ostringstream csv;
+        csv << "term,coefficient_coded,se,t,p,ci_low,ci_high,vif,coefficient_actual\n";
+        io::Json cj = io::Json::array();
+        for (std::size_t t = 0; t < m.coef.size(); ++t) {
+            const auto& q = m.coef[t];
+            md_ << "| " << q.term << " | " << fmt(q.estimate) << " | " << fmt(q.se) << " | " << fmt(q.t) << " | " << fmt_p(q.p)
+                << " | [" << fmt(q.ci_low) << ", " << fmt(q.ci_high) << "] | " << fmt(q.vif, 3) << " | " << fmt(act[t], 6) << " |\n";
+            csv << q.term << "," << fmt(q.estimate, 12) << "," << fmt(q.se, 12) << "," << fmt(q.t, 12) << "," << fmt(q.p, 12)
+                << "," << fmt(q.ci_low, 12) << "," << fmt(q.ci_high, 12) << "," << fmt(q.vif, 8) << "," << fmt(act[t], 12) << "\n";
+            io::Json o = io::Json::object();
+            o["term"] = q.term;
+            o["coded"] = q.estimate;
+            o["se"] = num_or_null(q.se);
+            o["t"] = num_or_null(q.t);
+            o["p"] = num_or_null(q.p);
+            o["ci_low"] = num_or_null(q.ci_low);
+            o["ci_high"] = num_or_null(q.ci_high);
+            o["actual"] = act[t];
+            cj.push_back(o);
+        }
+        io::write_file_atomic(dir / "coefficients.csv", csv.str());
+        md_ << "\nANOVA (partial sums of squares):\n\n| source | SS | df | MS | F | p |\n|---|---|---|---|---|---|\n";
+        std::ostringstream acsv;
+        acsv << "source,ss,df,ms,f,p\n";
+        io::Json aj = io::Json::array();
+        for (const auto& r : m.anova) {
+            md_ << "| " << r.source << " | " << fmt(r.ss) << " | " << r.df << " | " << fmt(r.ms) << " | " << fmt(r.f) << " | "
+                << fmt_p(r.p) << " |\n";
+            acsv << r.source << "," << fmt(r.ss, 12) << "," << r.df << "," << fmt(r.ms, 12) << "," << fmt(r.f, 12) << ","
+                 << fmt(r.p, 12) << "\n";
+            io::Json o = io::Json::object();
+            o["source"] = r.source;
+            o["ss"] = r.ss;
+            o["df"] = r.df;
+            o["ms"] = num_or_null(r.ms);
+            o["f"] = num_or_null(r.f);
+            o["p"] = num_or_null(r.p);
+            aj.push_back(o);
+        }
+        io::write_file_atomic(dir / "anova.csv", acsv.str());
+        md_ << "\nStd. dev. " << fmt(m.std_dev) << ", mean " << fmt(m.mean) << ", C.V. " << fmt(m.cv_percent, 3)
+            << " %, R² " << fmt(m.r2) << ", adjusted R² " << fmt(m.adj_r2) << ", predicted R² " << fmt(m.pred_r2)
+            << " (PRESS " << fmt(m.press) << "), adequate precision " << fmt(m.adeq_precision) << ".\n";
+        if (m.df_pure_error > 0 && m.ss_pure_error == 0)
+            md_ << "\nThe replicated runs are identical (a deterministic model), so the pure error is 0 and the "
+                   "lack-of-fit F is undefined.\n";
+        md_ << "\n![residuals](" << st_rel(st, "residuals.svg") << ") ![predicted vs actual](" << st_rel(st, "predicted_vs_actual.svg")
+            << ")\n\n";
+        log_ << "R2 " << fmt(m.r2) << ", adj R2 " << fmt(m.adj_r2) << ", pred R2 " << fmt(m.pred_r2) << ", adeq precision "
+             << fmt(m.adeq_precision) << "\n";
+        design_table_md(S);
+        plot::write_svg(dir / "residuals.svg", residual_figure(m, s_.response.name));
+        plot::write_svg(dir / "predicted_vs_actual.svg", predicted_vs_actual_figure(m, s_.response.name));
+        for (int i = 0; i < k; ++i)
+            for (int j = i + 1; j < k; ++j) {
+                const std::string f = "contour_" + S.box[i].name + "_" + S.box[j].name + ".svg";
+                plot::write_svg(dir / f, contour_figure(m, S.box, i, j, s_.response.name, s_.target));
+                md_ << "![" << f << "](" << st_rel(st, f) << ")\n";
+            }
+        md_ << "\n";
+        io::Json j = io::Json::object();
+        j["stage"] = st.name;
+        j["type"] = st.type;
+        j["factors"] = factors_json(S);
+        j["design_check"] = check_json(c);
+        j["coefficients"] = cj;
+        j["anova"] = aj;
+        io::Json fs_ = io::Json::object();
+        fs_["r2"] = m.r2;
+        fs_["adj_r2"] = num_or_null(m.adj_r2);
+        fs_["pred_r2"] = num_or_null(m.pred_r2);
+        fs_["press"] = num_or_null(m.press);
+        fs_["adeq_precision"] = num_or_null(m.adeq_precision);
+        fs_["std_dev"] = num_or_null(m.std_dev);
+        fs_["mean"] = m.mean;
+        fs_["cv_percent"] = num_or_null(m.cv_percent);
+        j["fit"] = fs_;
+        io::write_json(dir / "analysis.json", j);
+    }
+
+    // ---- optimise / verify ---------------------------------------------------------------
+    void optimise(const Stage& st, State& S, const fs::path& dir)
+    {
+        const State& P = from(st.y.req("from"), {"bbd", "ccd"});
+        S.fidx = P.fidx;
+        S.box = P.box;
+        S.fit = P.fit;
+        S.opt = optimise_target(*P.fit, s_.target);
+        const auto& o = *S.opt;
+        for (std::size_t k = 0; k < S.box.size(); ++k) S.opt_actual.push_back(S.box[k].to_actual(o.coded[k]));
+        md_ << "Setting that hits the target " << fmt(s_.target) << " inside the coded box (ties broken by the "
+            << "narrowest prediction interval):\n\n| factor | coded | actual |\n|---|---|---|\n";
+        io::Json j = io::Json::object(), x = io::Json::object(), xc = io::Json::object();
+        for (std::size_t k = 0; k < S.box.size(); ++k) {
+            md_ << "| " << S.box[k].name << " | " << fmt(o.coded[k]) << " | " << fmt(S.opt_actual[k]) << " |\n";
+            x[S.box[k].name] = S.opt_actual[k];
+            xc[S.box[k].name] = o.coded[k];
+        }
+        md_ << "\nPredicted " << s_.response.name << " = " << fmt(o.prediction.mean) << ", 95 % prediction interval ["
+            << fmt(o.prediction.pi_low) << ", " << fmt(o.prediction.pi_high) << "], predicted e = "
+            << fmt(100 * relative_error(o.prediction.mean, s_.target), 3) << " %, desirability " << fmt(o.desirability, 3)
+            << ".\n\n";
+        log_ << "optimum: predicted " << fmt(o.prediction.mean) << " [" << fmt(o.prediction.pi_low) << ", "
+             << fmt(o.prediction.pi_high) << "]\n";
+        j["stage"] = st.name;
+        j["type"] = "optimise";
+        j["coded"] = xc;
+        j["actual"] = x;
+        j["predicted"] = o.prediction.mean;
+        j["pi95_low"] = num_or_null(o.prediction.pi_low);
+        j["pi95_high"] = num_or_null(o.prediction.pi_high);
+        j["target"] = s_.target;
+        j["desirability"] = o.desirability;
+        io::write_json(dir / "analysis.json", j);
+    }
+
+    void verify(const Stage& st, State& S, const fs::path& dir)
+    {
+        const State& P = from(st.y.req("from"), {"optimise"});
+        S.fidx = P.fidx;
+        S.box = P.box;
+        std::vector<fs::path> dirs;
+        const double y = evaluate(st.name, S, {P.opt_actual}, &dirs)[0];
+        const double e = relative_error(y, s_.target);
+        const auto& pr = P.opt->prediction;
+        const bool inside = y >= pr.pi_low && y <= pr.pi_high;
+        md_ << "Verification run at the optimum (" << dirs[0].string() << "): " << s_.response.name << " = " << fmt(y)
+            << ", e = " << fmt(100 * e, 3) << " % against the target " << fmt(s_.target) << "; predicted " << fmt(pr.mean)
+            << ", which the run " << (inside ? "falls inside" : "falls OUTSIDE") << " the 95 % prediction interval ["
+            << fmt(pr.pi_low) << ", " << fmt(pr.pi_high) << "]"
+            << (s_.target_unc > 0 ? std::string(", and ") + (std::abs(y - s_.target) <= s_.target_unc ? "within" : "outside") +
+                                        " the target uncertainty " + fmt(s_.target_unc)
+                                  : std::string()) << ".\n\n";
+        log_ << "verification: " << fmt(y) << " (e = " << fmt(100 * e, 3) << " %), " << (inside ? "inside" : "outside")
+             << " the prediction interval\n";
+        io::Json j = io::Json::object();
+        j["stage"] = st.name;
+        j["type"] = "verify";
+        j["simulated"] = y;
+        j["relative_error"] = e;
+        j["predicted"] = pr.mean;
+        j["inside_prediction_interval"] = inside;
+        j["run_dir"] = dirs[0].string();
+        io::write_json(dir / "analysis.json", j);
+    }
+
+    Study s_;
+    CalibrateOptions opt_;
+    std::ostream& log_;
+    std::ostringstream md_;
+    std::map<std::string, State> states_;
+    std::vector<fs::path> dirs_;
+};
+
+}  // namespace
+
+int run_calibration(const fs::path& study_file, const CalibrateOptions& options, std::ostream& log)
+{
+    Calibration c(parse_study(study_file), options, log);
+    return c.run();
+}
+
+}  // namespace dem::study

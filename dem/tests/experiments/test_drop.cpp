@@ -1,0 +1,93 @@
+// The drop test: momentum (impulse) balance, energy bookkeeping and the
+// convergence of the peak force with the time step.
+#include "../clam/clam_fixture.hpp"
+
+#include "dem/experiments/drop_test.hpp"
+#include "dem/io/config.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace dem;
+
+namespace {
+
+experiments::DropResult drop(const experiments::DropSettings& s, double dt_fraction, const std::string& over,
+                             const char* tag)
+{
+    const auto dir = std::filesystem::temp_directory_path() / (std::string("clamdem_test_drop_") + tag);
+    std::filesystem::remove_all(dir);
+    const auto& c = test::small_clam();
+    Simulation probe;
+    io::load_case(experiments::write_drop_case(c.model, s, over, 1e-12, dir), probe);
+    probe.initialise();
+    const double dt = dt_fraction * probe.time_step_report().allowed;
+    Simulation sim;
+    io::load_case(experiments::write_drop_case(c.model, s, over, dt, dir), sim);
+    sim.initialise();
+    auto r = experiments::run_drop(sim, s);
+    std::filesystem::remove_all(dir);
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("Drop test: impulse equals m v (1 + e_eff) and the momentum balance", "[drop]")
+{
+    experiments::DropSettings s;
+    s.height = 1.0;
+    s.max_time = 1.5e-3;
+    s.settle_time = 5e-5;
+    const auto r = drop(s, 1.0, "", "impulse");
+    REQUIRE(r.separated);
+    CHECK(r.v_before == Approx(-std::sqrt(2 * 9.81 * 1.0)).epsilon(1e-6));
+    // J = m (v_after - v_before) + m g t exactly (momentum), and within 2%
+    // of m v0 (1 + e_eff), the drop-test form.
+    CHECK(r.impulse == Approx(r.mass * (r.v_after - r.v_before) + r.mass * 9.81 * r.end_time).epsilon(1e-3));
+    CHECK(r.impulse == Approx(r.mass * -r.v_before * (1 + r.e_eff)).epsilon(0.02));
+    CHECK(r.e_eff > 0);
+    CHECK(r.e_eff < 1);
+    CHECK(r.contact_end > r.contact_start);
+    // The recorded (interval-averaged) history carries the same impulse.
+    double J = 0;
+    for (double f : r.force) J += f * r.force_dt;
+    CHECK(J == Approx(r.impulse).epsilon(1e-9));
+    // Energy: kinetic before = kinetic after + stored + dissipated - gravity work.
+    const auto& b = r.energy_before;
+    const auto& a = r.energy_after;
+    const double before = b.kinetic_translational + b.kinetic_rotational;
+    const double after = a.kinetic_translational + a.kinetic_rotational + a.bond_elastic + a.contact_elastic +
+                         a.dissipated - (b.gravity_potential - a.gravity_potential);
+    CHECK(after == Approx(before).epsilon(0.02));
+    CHECK(a.dissipated > 0);
+}
+
+TEST_CASE("Drop test: the peak force converges as the time step is halved", "[drop]")
+{
+    experiments::DropSettings s;
+    s.height = 0.5;
+    s.max_time = 1.5e-4;  // through the force peak
+    // Unbreakable bonds: convergence of the contact mechanics alone.
+    const std::string strong = "bonds: {shell-shell: {normal_strength: 1e30, shear_strength: 1e30}, "
+                               "shell-flesh: {normal_strength: 1e30, shear_strength: 1e30}}";
+    const double p1 = drop(s, 1.0, strong, "dt1").measured.peak_raw;
+    const double p2 = drop(s, 0.5, strong, "dt2").measured.peak_raw;
+    INFO("peaks " << p1 << " " << p2);
+    CHECK(p1 > 10);
+    CHECK(std::abs(p1 - p2) < 0.01 * p2);
+}
+
+TEST_CASE("Drop test orientations are proper rotations; unknown ones are refused", "[drop]")
+{
+    for (const char* o : {"flat", "anterior", "posterior", "dorsal", "ventral", "random"}) {
+        const auto R = experiments::drop_orientation(o, 3);
+        CHECK((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+        CHECK(R.determinant() == Approx(1.0));
+    }
+    // Flat: the valve axis (model y) points down.
+    CHECK((experiments::drop_orientation("flat", 0) * Vec3::UnitY() - Vec3(0, 0, -1)).norm() < 1e-12);
+    CHECK((experiments::drop_orientation("anterior", 0) * Vec3(-1, 0, 0) - Vec3(0, 0, -1)).norm() < 1e-12);
+    CHECK_THROWS_WITH(experiments::drop_orientation("sideways", 0), Catch::Contains("flat") && Catch::Contains("random"));
+}

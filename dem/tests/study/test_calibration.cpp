@@ -1,0 +1,172 @@
+// clamdem calibrate end to end: the paper's tables (analysis only) and a
+// runnable chain PB -> steepest -> BBD -> optimum -> verification on a small
+// awk "model", with caching; plus the input template and JSON paths.
+#include "dem/core/types.hpp"
+#include "dem/io/json.hpp"
+#include "dem/study/calibration.hpp"
+#include "dem/study/input_template.hpp"
+
+#include "study_test_util.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+using namespace dem::study;
+using dem::study::test::slurp;
+using dem::study::test::spit;
+using dem::study::test::TempDir;
+
+TEST_CASE("Input template: values set at key paths, clear errors", "[study][calibrate]")
+{
+    const std::string base = "time: {step: 1e-7, end: 0.01}\n"
+                             "bonds:\n  types:\n    - {pair: [shell, shell], normal_strength: 1, shear_strength: 2}\n"
+                             "    - {pair: [shell, flesh], normal_strength: 3}\n"
+                             "walls:\n  - {name: plate, velocity: [0, 0, 0]}\n";
+    const std::string out = substitute_yaml(base, "drop.yaml",
+                                            {{"bonds.types[pair=shell,flesh].normal_strength", 2.2e8},
+                                             {"time.end", 0.02},
+                                             {"walls.0.velocity.2", -5.05}});
+    const YAML::Node n = YAML::Load(out);
+    CHECK(n["bonds"]["types"][1]["normal_strength"].as<double>() == 2.2e8);
+    CHECK(n["bonds"]["types"][0]["normal_strength"].as<double>() == 1);
+    CHECK(n["time"]["end"].as<double>() == 0.02);
+    CHECK(n["time"]["step"].as<double>() == 1e-7);
+    CHECK(n["walls"][0]["velocity"][2].as<double>() == -5.05);
+    CHECK_THROWS_WITH(substitute_yaml(base, "drop.yaml", {{"time.ned", 1}}),
+                      Catch::Contains("drop.yaml: key 'time.ned': no key 'ned' at 'time', which holds: step, end"));
+    CHECK_THROWS_WITH(substitute_yaml(base, "drop.yaml", {{"bonds.types[pair=flesh,flesh].normal_strength", 1}}),
+                      Catch::Contains("pair = flesh,flesh") && Catch::Contains("found: shell,shell; shell,flesh"));
+    CHECK_THROWS_AS(substitute_yaml(base, "drop.yaml", {{"bonds.types", 1}}), dem::InputError);
+
+    const auto j = dem::io::parse_json(R"({"peak_force": {"measured": 4.5, "raw": [1, 2]}})", "s.json");
+    CHECK(json_at_path(j, "peak_force.measured").as_double() == 4.5);
+    CHECK(json_at_path(j, "peak_force.raw.1").as_int() == 2);
+    CHECK_THROWS_WITH(json_at_path(j, "peak_force.filtered"),
+                      Catch::Contains("no 'filtered' at 'peak_force' (it holds: measured, raw)"));
+}
+
+TEST_CASE("calibrate: the paper's tables, analysed and flagged", "[study][calibrate]")
+{
+    TempDir tmp("paper");
+    for (const char* t : {"table4_plackett_burman.csv", "table5_steepest_ascent.csv", "table6_box_behnken_as_printed.csv"})
+        spit(tmp / t, slurp(dem::study::test::reference(t)));
+    const std::string factors =
+        "factors:\n"
+        "  - {name: X1, low: 1e11, high: 1e12}\n  - {name: X2, low: 1e15, high: 5e15, fixed: 3e15}\n"
+        "  - {name: X3, low: 4e12, high: 4e13}\n  - {name: X4, low: 4e7, high: 4e8, fixed: 2.2e8}\n"
+        "  - {name: X5, low: 1e11, high: 9e12, fixed: 4.55e12}\n  - {name: X6, low: 1e11, high: 9e12}\n"
+        "  - {name: X7, low: 1e6, high: 9e7}\n  - {name: X8, low: 1e6, high: 9e7, fixed: 4.55e7}\n";
+    const std::string head = "target: {value: 4.67, unit: N}\nresponse: {name: F_sim_N}\noutput: out\n" + factors;
+    const std::string stages =
+        "stages:\n"
+        "  - {name: screening, type: pb, table: table4_plackett_burman.csv}\n"
+        "  - {name: path, type: steepest, factors: [X7, X3, X1, X6], table: table5_steepest_ascent.csv, units: actual}\n"
+        "  - name: surface\n    type: bbd\n    factors: [X1, X3, X6, X7]\n    box_from: path\n"
+        "    table: table6_box_behnken_as_printed.csv\n";
+    // As printed: the study stops with the design check's findings.
+    spit(tmp / "printed.yaml", head + stages);
+    std::ostringstream log;
+    CHECK_THROWS_WITH(run_calibration(tmp / "printed.yaml", {}, log),
+                      Catch::Contains("stage 'surface': the table is not a valid design") &&
+                          Catch::Contains("runs 3 and 16 are all (0,-1,0,-1)") && Catch::Contains("corrections"));
+    // With the corrections.
+    spit(tmp / "fixed.yaml", head + stages +
+                                 "    corrections:\n      - {run: 16, coded: [0, -1, 0, 1]}\n      - {run: 19, coded: [0, 0, 0, 0]}\n"
+                                 "  - {name: optimum, type: optimise, from: surface}\n");
+    CHECK(run_calibration(tmp / "fixed.yaml", {}, log) == 0);
+    const auto pb = dem::io::read_json(tmp / "out/screening/analysis.json");
+    CHECK(pb.at("effects").at(0).at("factor").as_string() == "X7");
+    CHECK(pb.at("effects").at(7).at("factor").as_string() == "X4");
+    const auto path = dem::io::read_json(tmp / "out/path/analysis.json");
+    CHECK(path.at("best_run").as_int() == 2);
+    CHECK(path.at("best_actual").at("X1").as_double() == Approx(2.8e11));
+    const auto bbd = dem::io::read_json(tmp / "out/surface/analysis.json");
+    CHECK(bbd.at("design_check").size() == 0);
+    const auto& c = bbd.at("coefficients");
+    CHECK(c.at(3).at("term").as_string() == "X6");
+    CHECK(c.at(3).at("coded").as_double() == Approx(0.31).margin(0.005));
+    CHECK(c.at(9).at("term").as_string() == "X3X7");
+    CHECK(c.at(9).at("coded").as_double() == Approx(0.17).margin(0.005));
+    const auto opt = dem::io::read_json(tmp / "out/optimum/analysis.json");
+    CHECK(opt.at("predicted").as_double() == Approx(4.67).margin(1e-3));
+    for (const char* f : {"report.md", "screening/pareto.svg", "surface/contour_X1_X3.svg", "surface/residuals.svg",
+                          "surface/predicted_vs_actual.svg", "surface/design.csv", "surface/anova.csv", "path/path.svg"})
+        CHECK(std::filesystem::exists(tmp / "out" / f));
+    const std::string md = slurp(tmp / "out/report.md");
+    CHECK_THAT(md, Catch::Contains("run 16: (0,-1,0,-1) -> (0,-1,0,+1)"));
+
+    // Study-file errors name the file, line and key.
+    spit(tmp / "bad.yaml", head + "stages:\n  - {name: s, type: bbd, centre: 3}\n");
+    CHECK_THROWS_WITH(run_calibration(tmp / "bad.yaml", {}, log),
+                      Catch::Contains("bad.yaml:14: stages[0].centre: unknown key 'centre' for a bbd stage") &&
+                          Catch::Contains("centre_points"));
+    spit(tmp / "bad2.yaml", head + "stages:\n  - {name: s, type: bbd, factors: [X1, X9]}\n");
+    CHECK_THROWS_WITH(run_calibration(tmp / "bad2.yaml", {}, log), Catch::Contains("unknown factor 'X9'"));
+    spit(tmp / "bad3.yaml", head + "stages:\n  - {name: s, type: pb}\n");
+    CHECK_THROWS_WITH(run_calibration(tmp / "bad3.yaml", {}, log), Catch::Contains("response.command is not set"));
+}
+
+TEST_CASE("calibrate: a runnable chain PB -> steepest -> BBD -> optimum -> verify, cached", "[study][calibrate]")
+{
+    TempDir tmp("chain");
+    // The "model": F = 3 + 2a - 1.5a^2 + 0.5b + 0.3ab + 0.1c (+ a tiny wiggle), d inert.
+    spit(tmp / "model.sh",
+         "#!/bin/sh\n"
+         "echo run >> ../../../count.txt\n"
+         "awk '{gsub(\":\",\"\",$1); v[$1]=$2} END {a=v[\"a\"]; b=v[\"b\"]; c=v[\"c\"];"
+         " f=3+2*a-1.5*a*a+0.5*b+0.3*a*b+0.1*c+0.002*sin(137*a+71*b+29*c);"
+         " printf \"{\\\"peak_force\\\": {\\\"measured\\\": %.12g}}\\n\", f}' \"$1\" > summary.json\n");
+    spit(tmp / "base.yaml", "model:\n  a: 0\n  b: 0\n  c: 0\n  d: 0\n");  // block style: one key a line for awk
+    const std::string study =
+        "target: {value: 4.0, uncertainty: 0.05}\n"
+        "output: out\n"
+        "factors:\n"
+        "  - {name: A, key: model.a, low: 0, high: 0.4}\n"
+        "  - {name: B, key: model.b, low: 0, high: 0.4}\n"
+        "  - {name: C, key: model.c, low: 0, high: 1}\n"
+        "  - {name: D, key: model.d, low: 0, high: 1}\n"
+        "response:\n  name: F\n  base: base.yaml\n  command: [/bin/sh, model.sh, '{input}']\n"
+        "  observable: peak_force.measured\n  parallel: 2\n"
+        "stages:\n"
+        "  - {name: screening, type: pb, runs: 12}\n"
+        "  - {name: path, type: steepest, from: screening, factors: [A, B, C], steps: 6, step: 0.5, clamp: false}\n"
+        "  - {name: surface, type: bbd, factors: [A, B, C], centre_points: 3, box_from: path}\n"
+        "  - {name: optimum, type: optimise, from: surface}\n"
+        "  - {name: check, type: verify, from: optimum}\n";
+    spit(tmp / "study.yaml", study);
+    // The model script is run from the run directory: give it an absolute path.
+    std::string s = slurp(tmp / "study.yaml");
+    s.replace(s.find("model.sh"), 8, (tmp / "model.sh").string());
+    spit(tmp / "study.yaml", s);
+    std::ostringstream log;
+    REQUIRE(run_calibration(tmp / "study.yaml", {}, log) == 0);
+    INFO(log.str());
+    const auto pb = dem::io::read_json(tmp / "out/screening/analysis.json");
+    CHECK(pb.at("effects").at(0).at("factor").as_string() == "A");
+    CHECK(pb.at("effects").at(3).at("factor").as_string() == "D");
+    const auto path = dem::io::read_json(tmp / "out/path/analysis.json");
+    CHECK(path.at("ascent").as_bool());  // the screening mean is below 4.0
+    const auto v = dem::io::read_json(tmp / "out/check/analysis.json");
+    CHECK(v.at("relative_error").as_double() < 0.01);
+    CHECK(v.at("inside_prediction_interval").as_bool());
+    const std::string runs1 = slurp(tmp / "count.txt");
+    // 11 + 7 + 13 unique BBD points (3 centre replicates run once) + 1, less points that coincide.
+    const auto n1 = std::count(runs1.begin(), runs1.end(), '\n');
+    CHECK(n1 >= 25);
+    CHECK(n1 <= 32);
+    // PB-12 on 4 factors repeats one point: it runs once.
+    CHECK_THAT(log.str(), Catch::Contains("[screening] 11/11 done"));
+    // A second call repeats nothing.
+    std::ostringstream log2;
+    REQUIRE(run_calibration(tmp / "study.yaml", {}, log2) == 0);
+    const std::string runs2 = slurp(tmp / "count.txt");
+    CHECK(std::count(runs2.begin(), runs2.end(), '\n') == n1);
+    CHECK_THAT(log2.str(), Catch::Contains("(11 cached)"));
+    // A failing model is reported with its log, not turned into a missing value.
+    spit(tmp / "model.sh", "#!/bin/sh\necho 'model exploded' >&2\nexit 4\n");
+    spit(tmp / "study2.yaml", s.substr(0, s.find("stages:")) + "stages:\n  - {name: screening, type: factorial, factors: [A, B, D]}\n");
+    CHECK_THROWS_WITH(run_calibration(tmp / "study2.yaml", {}, log2),
+                      Catch::Contains("runs failed") && Catch::Contains("exit code 4") && Catch::Contains("model exploded"));
+}

@@ -1,0 +1,187 @@
+// The run executor: child processes, cache keys, failures with logs, resume.
+#include "dem/study/hash.hpp"
+#include "dem/study/runner.hpp"
+
+#include "study_test_util.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+using namespace dem::study;
+using dem::study::test::slurp;
+using dem::study::test::spit;
+using dem::study::test::TempDir;
+
+TEST_CASE("SHA-256 matches the FIPS 180-4 test vectors", "[study][runner]")
+{
+    CHECK(sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+    CHECK(sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    CHECK(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+          "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+    Sha256 h;  // incremental, across block boundaries
+    const std::string a(1000, 'a');
+    for (int i = 0; i < 1000; ++i) h.update(a);
+    CHECK(h.hex() == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+namespace {
+Job sh_job(const std::string& name, const std::string& script)
+{
+    Job j;
+    j.name = name;
+    j.input_text = script;
+    j.input_file = "run.sh";
+    j.command = {"/bin/sh", "{input}", "{dir}"};
+    return j;
+}
+}  // namespace
+
+TEST_CASE("Runner: results, failures with logs, cache keys", "[study][runner]")
+{
+    TempDir tmp("runner");
+    const std::string count = (tmp / "count.txt").string();
+    std::vector<Job> jobs;
+    for (int i = 0; i < 3; ++i)
+        jobs.push_back(sh_job("ok" + std::to_string(i), "echo ok" + std::to_string(i) + " >> " + count +
+                                                            "\necho '{\"peak_force\": {\"measured\": " + std::to_string(i) +
+                                                            ".5}}' > summary.json\n"));
+    jobs.push_back(sh_job("exit3", "echo 'something went wrong' >&2\nexit 3\n"));
+    jobs.push_back(sh_job("nosummary", "echo 'no summary here'\n"));
+    jobs.push_back(sh_job("badjson", "echo '{\"a\": ' > summary.json\n"));
+    jobs.push_back(sh_job("dir", "test \"$1\" = \"$(pwd)\" || exit 9\necho '{\"x\": 1}' > summary.json\n"));
+    jobs.push_back(sh_job("ok1-again", jobs[1].input_text));  // same key as ok1: runs once
+
+    std::ostringstream prog;
+    RunnerOptions opt;
+    opt.cache_dir = tmp / "cache";
+    opt.parallel = 3;
+    opt.progress = &prog;
+    const auto res = run_jobs(jobs, opt);
+    REQUIRE(res.size() == jobs.size());
+    for (int i = 0; i < 3; ++i) {
+        CHECK(res[i].status == RunStatus::ran);
+        CHECK(res[i].summary.at("peak_force").at("measured").as_double() == Approx(i + 0.5));
+        CHECK(std::filesystem::exists(res[i].dir / "done"));
+        CHECK(res[i].dir == std::filesystem::absolute(opt.cache_dir) / res[i].key);
+        CHECK(res[i].key.size() == 16);
+    }
+    CHECK(res[3].status == RunStatus::failed);
+    CHECK(res[3].exit_code == 3);
+    CHECK_THAT(res[3].error, Catch::Contains("exit code 3") && Catch::Contains("log.txt") &&
+                                 Catch::Contains("something went wrong"));
+    CHECK(!std::filesystem::exists(res[3].dir / "done"));
+    CHECK(res[3].summary.is_null());
+    CHECK_THAT(res[4].error, Catch::Contains("wrote no summary.json") && Catch::Contains("no summary here"));
+    CHECK_THAT(res[5].error, Catch::Contains("not valid JSON"));
+    CHECK(res[6].status == RunStatus::ran);
+    CHECK(res[7].key == res[1].key);
+    CHECK(res[7].name == "ok1-again");
+    CHECK(res[7].summary.at("peak_force").at("measured").as_double() == Approx(1.5));
+    CHECK(slurp(count).size() == 3 * 4);  // "okN\n" three times: the duplicate did not run again
+    const std::string p = prog.str();
+    CHECK_THAT(p, Catch::Contains("[runs] 0/7 done") && Catch::Contains("3 failed") && Catch::Contains("elapsed"));
+    CHECK_THAT(failure_report(res), Catch::Contains("3 of 8 runs failed") && Catch::Contains("run 'badjson' failed"));
+
+    // Keys: the name does not matter, the input and the command do.
+    Job a = jobs[0];
+    a.name = "renamed";
+    CHECK(job_key(a) == res[0].key);
+    a.input_text += " ";
+    CHECK(job_key(a) != res[0].key);
+    a = jobs[0];
+    a.command.push_back("x");
+    CHECK(job_key(a) != res[0].key);
+    a = jobs[0];
+    a.salt = "v2";
+    CHECK(job_key(a) != res[0].key);
+}
+
+TEST_CASE("Runner: an interrupted study resumes and repeats no finished run", "[study][runner]")
+{
+    TempDir tmp("resume");
+    const std::string count = (tmp / "count.txt").string();
+    const std::string gate = (tmp / "gate").string();
+    std::vector<Job> jobs;
+    for (int i = 0; i < 4; ++i)
+        jobs.push_back(sh_job("r" + std::to_string(i), "echo r" + std::to_string(i) + " >> " + count + "\n" +
+                                                           (i == 2 ? "test -f " + gate + " || exit 1\n" : "") +
+                                                           "echo '{\"v\": " + std::to_string(10 * i) + "}' > summary.json\n"));
+    RunnerOptions opt;
+    opt.cache_dir = tmp / "cache";
+    opt.parallel = 2;
+    auto res = run_jobs(jobs, opt);
+    CHECK(res[0].ok());
+    CHECK(!res[2].ok());
+    // A partial run of r3: its summary exists but the done stamp does not.
+    std::filesystem::remove(res[3].dir / "done");
+    spit(tmp / "gate", "");
+    std::ostringstream prog;
+    opt.progress = &prog;
+    res = run_jobs(jobs, opt);
+    for (int i = 0; i < 4; ++i) CHECK(res[i].ok());
+    CHECK(res[0].status == RunStatus::cached);
+    CHECK(res[1].status == RunStatus::cached);
+    CHECK(res[2].status == RunStatus::ran);
+    CHECK(res[3].status == RunStatus::ran);
+    CHECK(res[2].summary.at("v").as_int() == 20);
+    // r0..r3 once, then only r2 and r3 again.
+    std::istringstream lines(slurp(count));
+    std::vector<std::string> l;
+    for (std::string s; std::getline(lines, s);) l.push_back(s);
+    REQUIRE(l.size() == 6);
+    CHECK(std::count(l.begin(), l.end(), "r0") == 1);
+    CHECK(std::count(l.begin(), l.end(), "r2") == 2);
+    CHECK(std::count(l.begin(), l.end(), "r3") == 2);
+    CHECK_THAT(prog.str(), Catch::Contains("(2 cached)"));
+    // A third call runs nothing.
+    res = run_jobs(jobs, opt);
+    for (const auto& r : res) CHECK(r.status == RunStatus::cached);
+    const std::string after = slurp(count);
+    CHECK(std::count(after.begin(), after.end(), '\n') == 6);
+}
+
+TEST_CASE("Runner: N at a time, timeouts, missing programs, thread setting", "[study][runner]")
+{
+    TempDir tmp("parallel");
+    // Each job waits until all three have started: passes only if they run concurrently.
+    const std::string d = tmp.path().string();
+    std::vector<Job> jobs;
+    for (int i = 0; i < 3; ++i)
+        jobs.push_back(sh_job("p" + std::to_string(i),
+                              "touch " + d + "/started" + std::to_string(i) +
+                                  "\nn=0\nwhile [ $n -lt 200 ]; do\n"
+                                  "  [ -f " + d + "/started0 ] && [ -f " + d + "/started1 ] && [ -f " + d +
+                                  "/started2 ] && break\n  sleep 0.05; n=$((n+1))\ndone\n"
+                                  "[ $n -lt 200 ] || exit 5\n"
+                                  "echo \"{\\\"omp\\\": \\\"$OMP_NUM_THREADS\\\"}\" > summary.json\n"));
+    RunnerOptions opt;
+    opt.cache_dir = tmp / "cache";
+    opt.parallel = 3;
+    opt.threads_per_job = 2;
+    const auto res = run_jobs(jobs, opt);
+    for (const auto& r : res) {
+        CHECK(r.ok());
+        if (r.ok()) CHECK(r.summary.at("omp").as_string() == "2");
+    }
+
+    Job slow = sh_job("slow", "sleep 5\necho '{}' > summary.json\n");
+    Job missing;
+    missing.name = "missing";
+    missing.command = {"no-such-program-clamdem-test", "{input}"};
+    opt.timeout_s = 0.3;
+    const auto r2 = run_jobs({slow, missing}, opt);
+    CHECK(!r2[0].ok());
+    CHECK_THAT(r2[0].error, Catch::Contains("timeout"));
+    CHECK(!r2[1].ok());
+    CHECK(r2[1].exit_code == 127);
+    CHECK_THAT(r2[1].error, Catch::Contains("cannot execute 'no-such-program-clamdem-test'"));
+
+    Job bad = slow;
+    bad.input_file = "a/b";
+    CHECK_THROWS_AS(run_jobs({bad}, opt), std::invalid_argument);
+    CHECK(expand_command({"x", "--out={dir}/o", "{input}"}, "/i.yaml", "/d") ==
+          std::vector<std::string>{"x", "--out=/d/o", "/i.yaml"});
+    CHECK(format_duration(41) == "41 s");
+    CHECK(format_duration(185) == "3 min 05 s");
+}

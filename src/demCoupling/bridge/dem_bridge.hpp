@@ -1,0 +1,130 @@
+#pragma once
+/// \file dem_bridge.hpp
+/// The narrow boundary between OpenFOAM code and the DEM engine (dem/).
+///
+/// C++11-clean and free of Eigen and yaml-cpp: OpenFOAM translation units
+/// include only this header; dem_bridge.cpp (C++17) owns the
+/// dem::Simulation behind a pointer. Data crosses in flat arrays of doubles,
+/// 3 per point.
+///
+/// What the bridge does for the surface-load coupling:
+///   - builds the DEM from a case YAML (dem/include/dem/io/config.hpp) whose
+///     particles are the clam model's (particles.file), reads the model's
+///     `surface` column (dem/include/dem/clam/model.hpp), places the clam
+///     (x = R x_model + position, the model frame's origin being its centre
+///     of mass) and sets up the holder;
+///   - assigns fluid faces to their nearest surface particle and maps face
+///     loads to particle loads (surface_load_map.hpp);
+///   - sets them as the particles' external loads and advances the DEM by
+///     whole substeps;
+///   - reports the holder reaction, broken bonds and bond utilisation, and
+///     writes VTK series and checkpoints.
+/// Errors are thrown as std::runtime_error with a message meant for the
+/// user; the OpenFOAM side turns them into FatalError.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace clamfoam {
+
+struct DemBridgeSettings {
+    std::string case_file;           ///< DEM case YAML
+    std::string model_dir;           ///< clam model directory (particles.csv with `surface`)
+    double rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< R, row major (model -> world)
+    double position[3] = {0, 0, 0};  ///< world position of the model origin (centre of mass), m
+    std::string holder_type = "fixedParticles";  ///< "fixedParticles" or "wall"
+    bool holder_box_given = false;   ///< fixedParticles: select by a model-frame box ...
+    double holder_box_min[3] = {0, 0, 0}, holder_box_max[3] = {0, 0, 0};  ///< m, model frame
+    std::string holder_wall;         ///< wall: its name in the case YAML
+    int threads = 0;                 ///< OpenMP threads of the DEM (0: the case's / default)
+};
+
+/// Where the largest bond utilisation of one bond type occurs.
+struct BondUtilisation {
+    std::string type;       ///< e.g. "shell-shell"
+    double utilisation = 0; ///< max over intact bonds of max(sigma/sigma_c, tau/tau_c)
+    double position[3] = {0, 0, 0};  ///< bond centre, m
+    int region = -1;        ///< region tag there (-1: none)
+    std::size_t broken = 0; ///< bonds of this type broken so far
+};
+
+/// Result of applying a mapped load.
+struct AppliedLoad {
+    double force_defect = 0;   ///< |sum F_i - F| / sum_f |F_f|
+    double moment_defect = 0;  ///< |sum (x_i - c) x F_i + T_i - M| / sum_f |c_f - c||F_f|
+    double force[3] = {0, 0, 0}, moment[3] = {0, 0, 0};  ///< particle totals (N, N m about the centre)
+};
+
+class DemBridge {
+public:
+    explicit DemBridge(const DemBridgeSettings& settings);
+    ~DemBridge();
+    DemBridge(const DemBridge&) = delete;
+    DemBridge& operator=(const DemBridge&) = delete;
+
+    // Sizes and state
+    std::size_t n_particles() const;
+    std::size_t n_bonds() const;
+    std::size_t n_surface() const;
+    std::size_t n_fixed() const;
+    double time() const;            ///< DEM time, s
+    long step_index() const;
+    double time_step() const;       ///< current DEM step, s
+    double case_time_step() const;  ///< the step the case YAML asks for, s
+    double allowed_time_step() const;  ///< safety x critical step, s
+    std::string time_step_limit() const;  ///< what sets the critical step
+    double centre(int k) const;     ///< clam centre (placement position), m
+    double clam_mass() const;       ///< kg
+    std::vector<std::string> bond_type_names() const;
+    std::string describe() const;   ///< a few lines for the log
+
+    /// "couple" or "minimumNorm" (surface_load_map.hpp); throws otherwise.
+    void set_moment_correction(const std::string& name);
+
+    /// Surface particle positions (3 per surface particle, current).
+    std::vector<double> surface_positions() const;
+
+    /// Nearest surface particle of each point (3 per point); the grid is
+    /// rebuilt when a surface particle has moved by more than a quarter of
+    /// the smallest radius since the last build.
+    void assign(const double* points, std::size_t n, std::vector<std::size_t>& nearest);
+
+    /// Adds this process's faces to the accumulators (3 per surface particle
+    /// each, not cleared; Eq. 2 of surface_load_map.hpp) and their scales
+    /// (2 values, not cleared).
+    void accumulate(const double* face_centres, const double* face_forces, std::size_t n_faces,
+                    const std::size_t* nearest, double* force_acc, double* couple_acc, double* scales) const;
+
+    /// From the accumulators summed over all processes and the patch
+    /// integrals (force, moment about the centre), sets the external loads of
+    /// the surface particles (zero elsewhere). Returns the conservation check.
+    AppliedLoad apply(const double* force_acc, const double* couple_acc, const double* target_force,
+                      const double* target_moment, const double* scales);
+
+    /// Advances n steps of dt (dt must not exceed allowed_time_step()).
+    void advance(long n, double dt);
+
+    /// Force and moment (about the centre) that the holder exerts on the clam
+    /// in the last step, N and N m.
+    void holder_reaction(double* force, double* moment) const;
+    /// Per bond type: max utilisation of the intact bonds, where, and broken count.
+    std::vector<BondUtilisation> bond_utilisation() const;
+    std::size_t broken_bonds() const;
+
+    /// Opens the ParaView series particles.pvd and bonds.pvd in `dir`; with
+    /// `resume` (a restart) the existing entries up to the current DEM time
+    /// are kept and later ones dropped.
+    void open_output(const std::string& dir, bool resume);
+    /// Writes vtk/particles_<tag>.vtp and vtk/bonds_<tag>.vtp, adds them to
+    /// the series, and rewrites breaks.csv (all events so far).
+    void write_output(const std::string& tag);
+    void write_checkpoint(const std::string& file) const;
+    void read_checkpoint(const std::string& file);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace clamfoam

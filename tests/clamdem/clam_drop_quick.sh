@@ -1,0 +1,52 @@
+#!/bin/bash
+# clamfoam integration test: the clam builder and the drop test through the
+# command line, on the coarse clam of tutorials/clamdem/clamModel
+# (clam_quick.yaml) dropped from 130 cm (clamDrop/drop_quick.yaml).
+#   build: converged, flesh bulk density 580 kg/m^3 +- 2 %, overlap ratio
+#          < 0.5 %, all three bond types present, files written;
+#   drop:  impulse = momentum change + gravity impulse (1e-3), impulse =
+#          m v0 (1 + e_eff) (2 %), v0 = sqrt(2 g h), a measured peak below
+#          the raw peak, result files written.
+cd "${0%/*}" || exit 1
+repo=$(cd ../.. && pwd -P)
+# shellcheck source=../../etc/bashrc
+. "$repo/etc/bashrc" || exit 1
+run=$PWD/run/clamdrop
+rm -rf "$run" && mkdir -p "$run"
+cp "$repo/tutorials/clamdem/clamModel/clam_quick.yaml" "$run/" || exit 1
+sed 's|^model: .*|model: model_quick|' "$repo/tutorials/clamdem/clamDrop/drop_quick.yaml" > "$run/drop.yaml" || exit 1
+clamdem build "$run/clam_quick.yaml" > "$run/log.build" 2>&1 || { cat "$run/log.build"; echo "FAIL: clamdem build"; exit 1; }
+clamdem drop "$run/drop.yaml" > "$run/log.drop" 2>&1 || { cat "$run/log.drop"; echo "FAIL: clamdem drop"; exit 1; }
+fail=0
+num() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),*$/\1/p" "$1" | head -1; }
+check() {  # check NAME GOT EXPECTED REL_TOL
+    if awk -v g="$2" -v e="$3" -v t="$4" 'BEGIN{d=g-e; if(d<0)d=-d; exit !(g!="" && d<=t*(e<0?-e:e))}'; then
+        echo "ok   $1 = $2 (expected $3 +- $4 rel)"
+    else
+        echo "FAIL $1 = $2 (expected $3 +- $4 rel)"; fail=1
+    fi
+}
+below() {  # below NAME GOT LIMIT
+    if awk -v g="$2" -v l="$3" 'BEGIN{exit !(g!="" && g<l)}'; then echo "ok   $1 = $2 < $3"; else echo "FAIL $1 = $2 (must be < $3)"; fail=1; fi
+}
+b=$run/model_quick/summary.json
+grep -q '"converged": true' "$b" && echo "ok   build converged" || { echo "FAIL build not converged"; fail=1; }
+check bulk_density "$(num "$b" bulk_density_kg_m3)" 580 0.02
+below overlap_ratio "$(num "$b" ratio)" 0.005
+for t in shell-shell shell-flesh flesh-flesh; do
+    below "no $t bonds is wrong: -count" "-$(num "$b" "$t")" 0
+done
+for f in model.yaml particles.csv outer_surface.stl vtk/particles.vtp density.svg; do
+    [ -s "$run/model_quick/$f" ] && echo "ok   model file $f" || { echo "FAIL missing model file $f"; fail=1; }
+done
+d=$run/quick/summary.json
+J=$(num "$d" impulse_N_s)
+check impulse_vs_momentum "$J" "$(num "$d" momentum_check_N_s)" 1e-3
+m=$(num "$d" mass_kg); v=$(num "$d" velocity_before_m_s); e=$(num "$d" restitution_effective)
+check impulse_vs_mv1e "$J" "$(awk -v m="$m" -v v="$v" -v e="$e" 'BEGIN{print -m*v*(1+e)}')" 0.02
+check v0 "$v" "$(awk 'BEGIN{print -sqrt(2*9.81*1.30)}')" 1e-6
+below measured_over_raw "$(awk -v a="$(num "$d" measured_N)" -v b="$(num "$d" raw_N)" 'BEGIN{print a/b}')" 1
+for f in force.csv measured.csv gauge.csv breaks.csv force.svg measured.svg particles.pvd bonds.pvd case.yaml drop.yaml; do
+    [ -s "$run/quick/$f" ] && echo "ok   drop file $f" || { echo "FAIL missing drop file $f"; fail=1; }
+done
+exit $fail

@@ -1,0 +1,128 @@
+#!/bin/bash
+# clamfoam integration test: tutorials/demPimpleFoam/clamJet in quick mode,
+# a short window (11 fluid steps of 1.8 us, 24 DEM substeps each), coupled
+# through the clam surface.
+#
+# Usage: tests/openfoam/run_clamJet.sh
+#
+# The quick mesh is made once (blockMesh + snappyHexMesh), then the case
+# runs serially, on 2 MPI ranks, and serially again restarted from an
+# intermediate write time, each in its own copy under tests/openfoam/run/.
+# Checks, each of which fails the test:
+#   - the mapping to particles conserves the patch force and moment:
+#     forceDefect, momentDefect <= 1e-12 every step (relative to the load
+#     scale sum|F_f|, see src/demCoupling/bridge/surface_load_map.hpp);
+#   - every step is 24 DEM substeps (the log says so), and the DEM output is
+#     written at every write time (particles.pvd entries, checkpoints);
+#   - serial vs 2 ranks: the total clam force of every step agrees within
+#     1e-6 relative (to the largest |F| of the run), the holder reaction
+#     within 1e-6, and the same bonds are broken (bonds.dat, breaks.csv);
+#   - restart: the run continued from the DEM checkpoint at the 6th step
+#     ends with the same clam load (1e-9) and DEM state (holder reaction,
+#     1e-9) as the uninterrupted run.
+cd "${0%/*}" || exit
+here=$(pwd -P)
+repo=$(cd ../.. && pwd -P)
+case=$repo/tutorials/demPimpleFoam/clamJet
+endTime=2e-5
+parallelTol=1e-6
+restartTol=1e-9
+defectTol=1e-12
+
+fail() { echo "run_clamJet: FAILED: $*" >&2; exit 1; }
+
+# shellcheck source=../../etc/bashrc
+. "$repo/etc/bashrc" || fail "cannot source $repo/etc/bashrc"
+command -v demPimpleFoam >/dev/null || fail "demPimpleFoam not found (run ./Allwmake)"
+
+run=$here/run/clamJet
+rm -rf "$run" && mkdir -p "$run" || fail "cannot make $run"
+copyCase() {  # copyCase <dest>: the tutorial's files (not its results)
+    mkdir -p "$1"
+    cp -r "$case/Allrun" "$case/Allclean" "$case/scripts" "$case/0.orig" \
+        "$case/constant" "$case/system" "$1/" || fail "cannot copy the case"
+}
+
+copyCase "$run/mesh"
+(cd "$run/mesh" && ./Allrun --quick --stage mesh) > "$run/mesh.log" 2>&1 \
+    || { tail -n 20 "$run/mesh.log"; fail "meshing (see $run/mesh.log)"; }
+grep "Allrun: mesh:" "$run/mesh.log"
+
+for mode in serial parallel; do
+    cp -r "$run/mesh" "$run/$mode"
+    np=1; [ "$mode" = parallel ] && np=2
+    (cd "$run/$mode" && ./Allrun --quick --stage solve --np $np --end $endTime) \
+        > "$run/$mode.log" 2>&1 \
+        || { tail -n 20 "$run/$mode.log"; fail "$mode run (see $run/$mode.log)"; }
+    grep -q "nProcs : $np" "$run/$mode/log.demPimpleFoam" || fail "$mode: not on $np ranks"
+done
+
+loads=postProcessing/demCoupling/0/clamLoads.dat
+holder=postProcessing/demCoupling/0/holderReaction.dat
+bonds=postProcessing/demCoupling/0/bonds.dat
+
+# Mapping conservation and substeps, every step
+for mode in serial parallel; do
+    d=$run/$mode
+    result=$(awk -v tol="$defectTol" '!/^#/ { n++
+            if ($14 > f) f = $14; if ($15 > m) m = $15 }
+        END { printf "%d steps, max force defect %.3g, max moment defect %.3g", n, f, m
+              exit !(n > 0 && f <= tol && m <= tol) }' "$d/$loads") \
+        || fail "$mode: mapping defect: $result (tolerance $defectTol)"
+    echo "run_clamJet: $mode: $result"
+    nSub=$(grep -c "DEM 24 x 7.5e-08 s" "$d/log.demPimpleFoam")
+    [ "$nSub" -eq 11 ] || fail "$mode: $nSub of 11 steps report 24 DEM substeps of 7.5e-08 s"
+    nPvd=$(grep -c "<DataSet" "$d/dem/particles.pvd")
+    nChk=$(ls "$d/dem/checkpoints" | wc -l)
+    [ "$nPvd" -eq 12 ] && [ "$nChk" -eq 12 ] \
+        || fail "$mode: $nPvd particles.pvd entries and $nChk checkpoints, expected 12 (t = 0 and 11 writes)"
+done
+
+compare() {  # compare <file> <first col> <last col> <tol> <what>
+    paste <(grep -v '^#' "$run/serial/$1") <(grep -v '^#' "$run/parallel/$1") \
+    | awk -v c0="$2" -v c1="$3" -v tol="$4" '
+        function abs(x) { return x < 0 ? -x : x }
+        { n++; h = NF / 2
+          if ($1 != $(h + 1)) { print "times differ on line " n; exit 1 }
+          s = 0; for (k = c0; k <= c1; k++) s += $k * $k
+          if (sqrt(s) > scale) scale = sqrt(s)
+          for (k = c0; k <= c1; k++) { d = abs($k - $(h + k)); if (d > worst) worst = d } }
+        END { if (n == 0 || scale == 0) { print "no values"; exit 1 }
+              printf "%d steps, max |serial - parallel| / max |value| = %.3g", n, worst / scale
+              exit !(worst <= tol * scale) }'
+}
+result=$(compare "$loads" 2 4 "$parallelTol") || fail "serial vs parallel clam force: $result"
+echo "run_clamJet: serial vs parallel clam force: $result"
+result=$(compare "$holder" 2 4 "$parallelTol") || fail "serial vs parallel holder reaction: $result"
+echo "run_clamJet: serial vs parallel holder reaction: $result"
+cmp -s <(cut -f1-2 "$run/serial/$bonds") <(cut -f1-2 "$run/parallel/$bonds") \
+    && cmp -s "$run/serial/dem/breaks.csv" "$run/parallel/dem/breaks.csv" \
+    || fail "serial and parallel broke different bonds"
+echo "run_clamJet: serial vs parallel: same broken bonds ($(tail -n 1 "$run/serial/$bonds" | cut -f2))"
+
+# Restart from the 6th write time
+cp -r "$run/serial" "$run/restart"
+cd "$run/restart" || exit 1
+tRestart=$(grep -v '^#' "$loads" | sed -n 6p | cut -f1)
+[ -d "$tRestart" ] || fail "no time directory $tRestart to restart from"
+for t in [0-9]*; do
+    [ "$t" = 0 ] || [ "$t" = 0.orig ] && continue
+    awk -v a="$t" -v b="$tRestart" 'BEGIN { exit !(a + 0 > b + 0) }' && rm -rf "$t"
+done
+rm -rf postProcessing
+demPimpleFoam > log.restart 2>&1 || { tail -n 20 log.restart; fail "restart run"; }
+grep -q "DEM continues from .*checkpoints/$tRestart.bin" log.restart \
+    || fail "the restart did not continue the DEM from its checkpoint at $tRestart"
+last() { grep -v '^#' "$1" | tail -n 1; }
+for f in "postProcessing/demCoupling/$tRestart/clamLoads.dat:$run/serial/$loads" \
+         "postProcessing/demCoupling/$tRestart/holderReaction.dat:$run/serial/$holder"; do
+    result=$(paste <(last "${f%%:*}") <(last "${f#*:}") | awk -v tol="$restartTol" '
+        function abs(x) { return x < 0 ? -x : x }
+        { h = NF / 2; if ($1 != $(h + 1)) { print "end times differ"; exit 1 }
+          for (k = 2; k <= 4; k++) { s += $k * $k; d = abs($k - $(h + k)); if (d > w) w = d } }
+        END { printf "relative difference %.3g at t = %s", w / sqrt(s), $1; exit !(w <= tol * sqrt(s)) }') \
+        || fail "restart vs uninterrupted (${f%%:*}): $result"
+    echo "run_clamJet: restart from $tRestart vs uninterrupted, ${f##*/}: $result"
+done
+
+echo "run_clamJet: PASSED"
