@@ -44,3 +44,18 @@ add_test(NAME clamdem.clamDrop.quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/clam_drop_quick.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(clamdem.clamDrop.quick PROPERTIES TIMEOUT 600)
+
+# clamdem drop-batch on the coarse clam (2 heights x 2 specimens): outputs,
+# Table 3 column, measured below raw, and a second call fully cached.
+add_test(NAME clamdem.clamDrop.batch
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/drop_batch_quick.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(clamdem.clamDrop.batch PROPERTIES TIMEOUT 600)
+
+# The calibration chain on the DEM drop test (tutorials/clamdem/calibration/
+# drop_chain.yaml): PB -> steepest -> BBD -> optimum -> verification within the
+# target uncertainty; about 4-5 min on 2 cores.
+add_test(NAME clamdem.calibration.dropChain
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/calibration_drop_quick.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(clamdem.calibration.dropChain PROPERTIES TIMEOUT 900)

@@ -16,6 +16,7 @@ void usage(std::ostream& o)
          "  bench [--quick]   the standard throughput benchmark (prints figures)\n"
          "  build CLAM.yaml   build a dual-layer clam model\n"
          "  drop DROP.yaml    drop test of a clam model onto a plate\n"
+         "  drop-batch BATCH.yaml  drop tests over heights x specimens (fracture rate, peak force)\n"
          "  calibrate STUDY.yaml  design of experiments and response-surface calibration\n";
 }
 }  // namespace
@@ -31,6 +32,7 @@ int main(int argc, char** argv)
         if (!std::strcmp(argv[1], "bench")) return clamdem::cmd_bench(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "build")) return clamdem::cmd_build(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "drop")) return clamdem::cmd_drop(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "drop-batch")) return clamdem::cmd_drop_batch(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "calibrate")) return clamdem::cmd_calibrate(argc - 1, argv + 1);
     } catch (const dem::InputError& e) {
         std::cerr << "clamdem: input error: " << e.what() << "\n";

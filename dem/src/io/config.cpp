@@ -2,6 +2,7 @@
 
 #include "dem/io/csv.hpp"
 #include "dem/io/stl.hpp"
+#include "dem/io/yaml_node.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,103 +16,25 @@ namespace dem::io {
 
 namespace {
 
-// A YAML node with its key path, for messages "file:line: path: ...".
-struct Ctx {
-    std::string file;
-    mutable YAML::Node node;  // handles share the document: defaults are recorded in it
-    std::string path;
+// Strict YAML reading (file:line: key.path() messages) lives in yaml_node.hpp.
+using Ctx = YamlNode;
 
-    std::string where() const
-    {
-        const auto m = node.Mark();
-        return file + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : "") + ": " + (path.empty() ? "(top)" : path);
-    }
-    [[noreturn]] void fail(const std::string& msg) const { throw InputError(where() + ": " + msg); }
-
-    Ctx child(const std::string& key) const { return Ctx{file, node[key], path.empty() ? key : path + "." + key}; }
-    Ctx item(std::size_t i) const { return Ctx{file, node[i], path + "[" + std::to_string(i) + "]"}; }
-    bool has(const std::string& key) const { return node.IsMap() && node[key].IsDefined() && !node[key].IsNull(); }
-
-    void keys(std::initializer_list<const char*> valid) const
-    {
-        if (!node.IsMap()) fail("expected a mapping of keys");
-        std::set<std::string> ok(valid.begin(), valid.end());
-        for (const auto& kv : node) {
-            const std::string k = kv.first.as<std::string>();
-            if (!ok.count(k)) {
-                std::string list;
-                for (const auto* v : valid) list += (list.empty() ? "" : ", ") + std::string(v);
-                Ctx{file, kv.first, path.empty() ? k : path + "." + k}.fail("unknown key '" + k + "'; valid keys: " + list);
-            }
-        }
-    }
-    double num(double lo = -std::numeric_limits<double>::infinity(), double hi = std::numeric_limits<double>::infinity(),
-               bool lo_open = false) const
-    {
-        double v;
-        try {
-            v = node.as<double>();
-        } catch (const YAML::Exception&) {
-            fail("expected a number");
-        }
-        if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo)) {
-            std::ostringstream r;
-            r << "value " << v << " is outside the accepted range " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-            fail(r.str());
-        }
-        return v;
-    }
-    std::string str() const
-    {
-        try {
-            return node.as<std::string>();
-        } catch (const YAML::Exception&) {
-            fail("expected a string");
-        }
-    }
-    bool boolean() const
-    {
-        try {
-            return node.as<bool>();
-        } catch (const YAML::Exception&) {
-            fail("expected true or false");
-        }
-    }
-    Vec3 vec3() const
-    {
-        if (!node.IsSequence() || node.size() != 3) fail("expected a list of three numbers [x, y, z]");
-        return Vec3(item(0).num(), item(1).num(), item(2).num());
-    }
-};
-
-Ctx required(const Ctx& c, const std::string& key)
-{
-    if (!c.has(key)) c.fail("missing required key '" + key + "'");
-    return c.child(key);
-}
+Ctx required(const Ctx& c, const std::string& key) { return c.required(key); }
 
 // Optional numerical setting: reads it or records the default in the node.
 double opt_num(const Ctx& c, const std::string& key, double def, double lo, double hi, bool lo_open = false)
 {
-    if (c.has(key)) return c.child(key).num(lo, hi, lo_open);
-    c.node[key] = def;
-    return def;
+    return c.get(key, def, lo, hi, lo_open);
 }
 std::string opt_str(const Ctx& c, const std::string& key, const std::string& def, std::initializer_list<const char*> valid)
 {
-    const std::string v = c.has(key) ? c.child(key).str() : def;
-    if (!c.has(key)) c.node[key] = def;
-    for (const auto* ok : valid)
-        if (v == ok) return v;
-    std::string list;
-    for (const auto* ok : valid) list += (list.empty() ? "" : ", ") + std::string(ok);
-    c.child(key).fail("'" + v + "' is not one of: " + list);
+    return c.get_choice(key, def, valid);
 }
 
 std::pair<int, int> read_pair(const Ctx& c, const MaterialTable& mats)
 {
     const Ctx p = required(c, "pair");
-    if (!p.node.IsSequence() || p.node.size() != 2) p.fail("expected [materialA, materialB]");
+    if (!p.node().IsSequence() || p.node().size() != 2) p.fail("expected [materialA, materialB]");
     return {mats.require(p.item(0).str(), p.where()), mats.require(p.item(1).str(), p.where())};
 }
 
@@ -170,8 +93,8 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
 
     // Materials.
     const Ctx mats = required(top, "materials");
-    if (!mats.node.IsMap() || mats.node.size() == 0) mats.fail("expected at least one named material");
-    for (const auto& kv : mats.node) {
+    if (!mats.node().IsMap() || mats.node().size() == 0) mats.fail("expected at least one named material");
+    for (const auto& kv : mats.node()) {
         const std::string name = kv.first.as<std::string>();
         const Ctx m = mats.child(name);
         m.keys({"density", "shear_modulus", "poisson_ratio"});
@@ -181,8 +104,8 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     }
     // Interactions.
     const Ctx inter = required(top, "interactions");
-    if (!inter.node.IsSequence()) inter.fail("expected a list of material pairs");
-    for (std::size_t k = 0; k < inter.node.size(); ++k) {
+    if (!inter.node().IsSequence()) inter.fail("expected a list of material pairs");
+    for (std::size_t k = 0; k < inter.node().size(); ++k) {
         const Ctx c = inter.item(k);
         c.keys({"pair", "restitution", "static_friction", "rolling_friction"});
         const auto [a, b] = read_pair(c, sim.materials);
@@ -192,17 +115,17 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     }
     // Contact model.
     {
-        const Ctx c = top.has("contact") ? top.child("contact") : Ctx{fname, root["contact"] = YAML::Node(YAML::NodeType::Map), "contact"};
+        const Ctx c = top.has("contact") ? top.child("contact") : Ctx(fname, root["contact"] = YAML::Node(YAML::NodeType::Map), "contact");
         c.keys({"law", "damping", "rolling", "rolling_coeffs"});
         opt_str(c, "law", "hertz_mindlin", {"hertz_mindlin"});
         sim.settings.edem_damping = opt_str(c, "damping", "exact", {"exact", "edem"}) == "edem";
         const std::string roll = c.has("rolling") ? c.child("rolling").str() : "none";
-        if (!c.has("rolling")) c.node["rolling"] = "none";
+        if (!c.has("rolling")) c.node()["rolling"] = "none";
         sim.settings.rolling_law = roll;
         if (c.has("rolling_coeffs")) {
             const Ctx rc = c.child("rolling_coeffs");
-            if (!rc.node.IsMap()) rc.fail("expected a mapping of coefficient: value");
-            for (const auto& kv : rc.node)
+            if (!rc.node().IsMap()) rc.fail("expected a mapping of coefficient: value");
+            for (const auto& kv : rc.node())
                 sim.settings.rolling_coeffs.push_back({kv.first.as<std::string>(), rc.child(kv.first.as<std::string>()).num()});
         }
         make_rolling_law(roll, sim.settings.rolling_coeffs, c.child("rolling").where());  // validate now
@@ -215,8 +138,8 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
         sim.settings.bond_formation_time = opt_num(b, "formation_time", 0.0, 0.0, 1e9);
         sim.settings.bond_options.absolute_tension = opt_str(b, "tension", "signed", {"signed", "absolute"}) == "absolute";
         const Ctx types = required(b, "types");
-        if (!types.node.IsSequence()) types.fail("expected a list of bond types");
-        for (std::size_t k = 0; k < types.node.size(); ++k) {
+        if (!types.node().IsSequence()) types.fail("expected a list of bond types");
+        for (std::size_t k = 0; k < types.node().size(); ++k) {
             const Ctx t = types.item(k);
             t.keys({"pair", "normal_stiffness", "shear_stiffness", "normal_strength", "shear_strength", "radius_factor",
                     "damping_ratio"});
@@ -244,7 +167,7 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
             const Ctx bl = p.child("blocks");
             Id next = 1;
             for (Id id : sim.particles.id) next = std::max(next, id + 1);
-            for (std::size_t k = 0; k < bl.node.size(); ++k) {
+            for (std::size_t k = 0; k < bl.node().size(); ++k) {
                 const Ctx c = bl.item(k);
                 c.keys({"material", "radius", "spacing", "origin", "counts", "velocity", "region", "body"});
                 const int mat = sim.materials.require(required(c, "material").str(), c.where());
@@ -274,7 +197,7 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     // Walls.
     if (top.has("walls")) {
         const Ctx w = top.child("walls");
-        for (std::size_t k = 0; k < w.node.size(); ++k) {
+        for (std::size_t k = 0; k < w.node().size(); ++k) {
             const Ctx c = w.item(k);
             const std::string type = required(c, "type").str();
             const std::string name = required(c, "name").str();
@@ -322,10 +245,10 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
         sim.settings.skin = opt_num(nb, "skin", 0.0, 0.0, 1.0);
     }
     {
-        const Ctx o = top.has("output") ? top.child("output") : Ctx{fname, root["output"] = YAML::Node(YAML::NodeType::Map), "output"};
+        const Ctx o = top.has("output") ? top.child("output") : Ctx(fname, root["output"] = YAML::Node(YAML::NodeType::Map), "output");
         o.keys({"directory", "vtk_interval", "csv_interval", "checkpoint_interval"});
         const std::string dir = o.has("directory") ? o.child("directory").str() : "results";
-        if (!o.has("directory")) o.node["directory"] = dir;
+        if (!o.has("directory")) o.node()["directory"] = dir;
         rs.output_dir = base / dir;
         rs.vtk_interval = opt_num(o, "vtk_interval", rs.end_time / 50, 0, 1e9, true);
         rs.csv_interval = opt_num(o, "csv_interval", rs.end_time / 1000, 0, 1e9, true);

@@ -49,7 +49,7 @@ inline void spit(const std::filesystem::path& p, std::string_view s)
     std::ofstream(p, std::ios::binary) << s;
 }
 
-/// The paper's tables (shared/reference).
+/// The paper's tables (copies of shared/reference in tutorials/clamdem/calibration/tables).
 inline std::filesystem::path reference(std::string_view name) { return std::filesystem::path(CLAMDEM_REFERENCE_DIR) / std::string(name); }
 
 }  // namespace dem::study::test
