@@ -53,6 +53,7 @@ if(CLAMDEM_TESTS)
     target_compile_definitions(clamdem_tests PRIVATE
         CLAMDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
         CLAMDEM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/clamdem/calibration/tables"
+        CLAMDEM_MEASUREMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/clamdem/measurements"
         CLAMDEM_EXE="$<TARGET_FILE:clamdem_exe>")
     # Some tests run the clamdem tool itself.
     add_dependencies(clamdem_tests clamdem_exe)

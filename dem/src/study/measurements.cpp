@@ -1,0 +1,105 @@
+// Measurement files (format in measurements.hpp).
+#include "dem/study/measurements.hpp"
+
+#include "dem/io/csv.hpp"
+#include "dem/io/yaml_node.hpp"
+
+#include <cmath>
+
+namespace dem::study {
+
+MeasurementSet read_measurements(const std::filesystem::path& file)
+{
+    const io::YamlNode top = io::YamlNode::load(file);
+    top.keys({"format", "version", "source", "experiment", "specimen", "chain", "tables"});
+    if (top.required("format").str() != "clamfoam-measurements") top.child("format").fail("expected 'clamfoam-measurements'");
+    if (top.required("version").integer(1, 1000) != 1) top.child("version").fail("this build reads version 1");
+    MeasurementSet set;
+    set.source = top.get_str("source", "");
+    set.experiment = top.required("experiment").choice({"drop_test", "jet_impact"});
+    set.chain = top.get_str("chain", "");
+    if (top.has("specimen")) {
+        const io::YamlNode sp = top.child("specimen");
+        sp.keys({"mass", "length", "height", "width"});
+        for (const char* k : {"mass", "length", "height", "width"})
+            if (sp.has(k)) set.specimen[k] = sp.child(k).num(0, 10, true);
+    }
+    const io::YamlNode tables = top.required("tables");
+    if (!tables.is_sequence() || tables.size() == 0) tables.fail("expected a list of tables");
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+        const io::YamlNode tb = tables.item(t);
+        tb.keys({"file", "observable", "unit", "value", "uncertainty", "minimum", "maximum", "count", "n_specimens",
+                 "conditions"});
+        const std::filesystem::path csv = file.parent_path() / tb.required("file").str();
+        const auto rows = io::read_csv(csv);
+        if (rows.size() < 2) tb.child("file").fail(csv.string() + " has no data rows");
+        std::map<std::string, std::size_t> col;
+        for (std::size_t k = 0; k < rows[0].size(); ++k) col[rows[0][k]] = k;
+        auto column = [&](const io::YamlNode& key) {
+            const std::string name = key.str();
+            if (!col.count(name)) key.fail("column '" + name + "' is not in " + csv.string());
+            return col.at(name);
+        };
+        const std::string observable = tb.required("observable").str();
+        const std::string unit = tb.required("unit").str();
+        const std::size_t cv = column(tb.required("value"));
+        const std::size_t cn = column(tb.required("n_specimens"));
+        const bool has_u = tb.has("uncertainty"), has_min = tb.has("minimum"), has_max = tb.has("maximum"),
+                   has_c = tb.has("count");
+        const std::size_t cu = has_u ? column(tb.child("uncertainty")) : 0;
+        const std::size_t cmin = has_min ? column(tb.child("minimum")) : 0;
+        const std::size_t cmax = has_max ? column(tb.child("maximum")) : 0;
+        const std::size_t cc = has_c ? column(tb.child("count")) : 0;
+        if (has_min != has_max) tb.fail("give both minimum and maximum, or neither");
+        std::vector<std::pair<std::string, std::size_t>> conds;
+        if (tb.has("conditions")) {
+            const io::YamlNode cs = tb.child("conditions");
+            if (!cs.is_map()) cs.fail("expected {name: {column, unit}}");
+            for (const auto& kv : cs.node()) {
+                const std::string name = kv.first.as<std::string>();
+                const io::YamlNode c = cs.child(name);
+                c.keys({"column", "unit"});
+                c.required("unit").str();
+                conds.push_back({name, column(c.required("column"))});
+            }
+        }
+        for (std::size_t r = 1; r < rows.size(); ++r) {
+            const std::string here = csv.string() + ":" + std::to_string(r + 1);
+            auto num = [&](std::size_t c) {
+                try {
+                    std::size_t used = 0;
+                    const double v = std::stod(rows[r].at(c), &used);
+                    if (used != rows[r].at(c).size() || !std::isfinite(v)) throw std::invalid_argument("x");
+                    return v;
+                } catch (const std::exception&) {
+                    throw InputError(here + ": column '" + rows[0].at(c) + "' is not a number");
+                }
+            };
+            Measurement m;
+            m.experiment = set.experiment;
+            m.observable = observable;
+            m.unit = unit;
+            m.where = here;
+            m.value = num(cv);
+            const double n = num(cn);
+            if (!(n >= 1) || n != std::floor(n)) throw InputError(here + ": column '" + rows[0][cn] + "' must be a whole number >= 1");
+            m.n_specimens = static_cast<int>(n);
+            if (has_u) m.uncertainty = num(cu);
+            if (has_min) {
+                m.minimum = num(cmin);
+                m.maximum = num(cmax);
+                m.has_range = true;
+                if (!(m.minimum <= m.value && m.value <= m.maximum))
+                    throw InputError(here + ": the value is outside [minimum, maximum]");
+            }
+            if (has_c) m.count = num(cc);
+            if (unit == "1" && observable.find("rate") != std::string::npos && !(m.value >= 0 && m.value <= 1))
+                throw InputError(here + ": a rate must lie in [0, 1]");
+            for (const auto& [name, c] : conds) m.conditions[name] = num(c);
+            set.records.push_back(m);
+        }
+    }
+    return set;
+}
+
+}  // namespace dem::study

@@ -1,0 +1,60 @@
+// The measurement format, on the shipped paper data: Table 3 and the
+// 130 cm peak-force statistics.
+#include "dem/study/measurements.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace dem;
+
+namespace {
+const std::filesystem::path data = CLAMDEM_MEASUREMENTS_DIR;
+}
+
+TEST_CASE("The paper's drop-test measurements read back as published", "[study][measurements]")
+{
+    const auto set = study::read_measurements(data / "xu2025_drop.yaml");
+    CHECK(set.experiment == "drop_test");
+    CHECK(set.specimen.at("mass") == Approx(15.2e-3));
+    REQUIRE(set.records.size() == 10);
+    // Table 3: 9 heights, 10 specimens each, 54 fractured in all.
+    double fractured = 0;
+    int n = 0;
+    for (int k = 0; k < 9; ++k) {
+        const auto& m = set.records[k];
+        CHECK(m.observable == "fracture_rate");
+        CHECK(m.n_specimens == 10);
+        CHECK(m.conditions.at("height") == Approx(0.95 + 0.05 * k));
+        CHECK(m.value == Approx(m.count / m.n_specimens));
+        fractured += m.count;
+        n += m.n_specimens;
+    }
+    CHECK(fractured == 54);
+    CHECK(n == 90);
+    const auto& f = set.records[9];
+    CHECK(f.observable == "peak_force_measured");
+    CHECK(f.unit == "N");
+    CHECK(f.value == Approx(4.67));
+    CHECK(f.has_range);
+    CHECK(f.minimum == Approx(3.5));
+    CHECK(f.maximum == Approx(6.1));
+    CHECK(f.conditions.at("height") == Approx(1.30));
+}
+
+TEST_CASE("Bad measurement files are refused with the file, line and column", "[study][measurements]")
+{
+    const auto dir = std::filesystem::temp_directory_path() / "clamdem_test_measurements";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
+                                     "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
+                                     "n_specimens: n, conditions: {height: {column: h, unit: m}}}\n";
+    std::ofstream(dir / "t.csv") << "h,n,rate\n1.0,10,0.5\n1.1,10,1.5\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("t.csv:3") && Catch::Contains("[0, 1]"));
+    std::ofstream(dir / "t.csv") << "h,n,rate\n1.0,ten,0.5\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("t.csv:2") && Catch::Contains("'n'"));
+    std::ofstream(dir / "t.csv") << "height,n,rate\n1.0,10,0.5\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("column 'h'") && Catch::Contains("m.yaml"));
+    std::filesystem::remove_all(dir);
+}
