@@ -5,6 +5,7 @@
 
 #include "dem/io/config.hpp"
 #include "dem/io/csv.hpp"
+#include "dem/io/frames.hpp"
 #include "dem/io/vtk.hpp"
 #include "dem/sim/simulation.hpp"
 
@@ -376,46 +377,19 @@ void DemBridge::write_output(const std::string& tag)
     std::vector<std::uint8_t> surf(n, 0);
     for (Index i : m.surface) surf[i] = 1;
     {
-        dem::io::VtpData d;
-        d.time = s.time();
-        d.points = p.x;
-        d.point_data.push_back(dem::io::VtkArray::int64("id", 1, std::vector<std::int64_t>(p.id.begin(), p.id.end())));
-        d.point_data.push_back(dem::io::VtkArray::int32(
-            "material", 1, std::vector<std::int32_t>(p.material.begin(), p.material.end())));
-        d.point_data.push_back(
-            dem::io::VtkArray::int32("region", 1, std::vector<std::int32_t>(p.region.begin(), p.region.end())));
+        // The shared frame plus what the coupling adds: the surface flag and the fluid loads.
+        dem::io::VtpData d = dem::io::particle_frame(s);
         d.point_data.push_back(dem::io::VtkArray::uint8("surface", 1, surf));
         d.point_data.push_back(dem::io::VtkArray::uint8("fixed", 1, p.fixed));
-        d.point_data.push_back(dem::io::VtkArray::float64("radius", 1, p.radius));
-        d.point_data.push_back(dem::io::VtkArray::vectors("velocity", p.v));
-        d.point_data.push_back(dem::io::VtkArray::vectors("force", p.f));
         d.point_data.push_back(dem::io::VtkArray::vectors("fluid_force", p.f_ext));
         d.point_data.push_back(dem::io::VtkArray::vectors("fluid_torque", p.t_ext));
-        d.point_data.push_back(dem::io::VtkArray::int32(
-            "broken_bonds", 1, std::vector<std::int32_t>(p.broken_bonds.begin(), p.broken_bonds.end())));
         const std::string name = "particles_" + tag + ".vtp";
         dem::io::write_vtp(dir / "vtk" / name, d);
         m.pvd_particles->add(s.time(), fs::path("vtk") / name);
     }
     {
-        dem::io::VtpData d;
-        d.time = s.time();
-        d.points = p.x;
-        d.point_vertices = false;
-        std::vector<std::uint8_t> broken;
-        std::vector<double> util;
-        std::vector<std::int32_t> type;
-        for (std::size_t k = 0; k < s.bonds.size(); ++k) {
-            d.lines.push_back({static_cast<std::int64_t>(s.bonds.a[k]), static_cast<std::int64_t>(s.bonds.b[k])});
-            broken.push_back(s.bonds.broken[k] ? 1 : 0);
-            util.push_back(s.bonds.utilisation[k]);
-            type.push_back(s.bonds.type[k]);
-        }
-        d.cell_data.push_back(dem::io::VtkArray::uint8("broken", 1, broken));
-        d.cell_data.push_back(dem::io::VtkArray::float64("utilisation", 1, util));
-        d.cell_data.push_back(dem::io::VtkArray::int32("bond_type", 1, type));
         const std::string name = "bonds_" + tag + ".vtp";
-        dem::io::write_vtp(dir / "vtk" / name, d);
+        dem::io::write_vtp(dir / "vtk" / name, dem::io::bond_frame(s));
         m.pvd_bonds->add(s.time(), fs::path("vtk") / name);
     }
     {
