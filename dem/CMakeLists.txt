@@ -54,9 +54,20 @@ if(CLAMDEM_TESTS)
         CLAMDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
         CLAMDEM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/clamdem/calibration/tables"
         CLAMDEM_MEASUREMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/clamdem/measurements"
+        CLAMDEM_HIDDEN_DIR="${CMAKE_BINARY_DIR}/hidden_effects"
         CLAMDEM_EXE="$<TARGET_FILE:clamdem_exe>")
     # Some tests run the clamdem tool itself.
     add_dependencies(clamdem_tests clamdem_exe)
     # One CTest entry per Catch2 test case, so a failure names its test.
     catch_discover_tests(clamdem_tests TEST_PREFIX "dem." WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    # The hidden-effect tests of compare/diagnose (tests/study/test_hidden_effects.cpp):
+    # hidden Catch2 cases that run the simulator, sharing one run cache that
+    # the fixture primes (about 4 min on 2 cores), then about 1 min per case.
+    set(CLAMDEM_HIDDEN_CASES measurement_chain orientation_scatter size_mass_scatter air_drag null omission confounding)
+    add_test(NAME dem.hiddenEffects.fixture COMMAND clamdem_tests "hidden effects: fixture")
+    set_tests_properties(dem.hiddenEffects.fixture PROPERTIES FIXTURES_SETUP hidden_effects TIMEOUT 1500)
+    foreach(c ${CLAMDEM_HIDDEN_CASES})
+        add_test(NAME dem.hiddenEffects.${c} COMMAND clamdem_tests "hidden effects: ${c}")
+        set_tests_properties(dem.hiddenEffects.${c} PROPERTIES FIXTURES_REQUIRED hidden_effects TIMEOUT 1200)
+    endforeach()
 endif()

@@ -3,7 +3,7 @@
 # drop test (tutorials/clamdem/calibration/drop_chain.yaml, coarse clam):
 # PB-12 -> steepest path -> Box-Behnken (4 factors) -> optimum -> verification,
 # 2 processes. About 4-5 min on 2 cores.
-#   - clamdem calibrate succeeds and writes report.md and every stage's analysis;
+#   - clamdem calibrate succeeds and writes report.md, report.html and every stage's analysis;
 #   - the verification run is within the target uncertainty (4.67 +- 0.8 N);
 #   - a second call reruns nothing.
 cd "${0%/*}" || exit 1
@@ -21,7 +21,7 @@ clamdem calibrate "$run/drop_chain.yaml" > "$run/log.calibrate" 2>&1 || { tail -
 echo "chain: $(( $(date +%s) - start )) s"
 fail=0
 out=$run/results/drop_chain
-for f in report.md screening/analysis.json path/analysis.json surface/analysis.json optimum/analysis.json verification/analysis.json; do
+for f in report.md report.html screening/analysis.json path/analysis.json surface/analysis.json optimum/analysis.json verification/analysis.json; do
     [ -s "$out/$f" ] && echo "ok   $f" || { echo "FAIL missing $f"; fail=1; }
 done
 y=$(sed -n 's/^ *"simulated": \([-0-9.eE+]*\),*$/\1/p' "$out/verification/analysis.json")

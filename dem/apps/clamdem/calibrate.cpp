@@ -16,7 +16,9 @@ int cmd_calibrate(int argc, char** argv)
         "usage: clamdem calibrate STUDY.yaml [--parallel N] [--quiet]\n"
         "  Runs the stages of the study (pb, factorial, steepest, bbd, ccd, optimise, verify).\n"
         "  Runs are cached under the output folder: a second call repeats no finished run.\n"
-        "  Outputs: <output>/<stage>/{design.csv, analysis.json, *.svg} and <output>/report.md.\n";
+        "  Outputs: <output>/<stage>/{design.csv, analysis.json, *.svg}, <output>/report.md and\n"
+        "  <output>/report.html (every stage's tables and plots on one page).\n"
+        "  A rebuilt clamdem (or model) reruns the cached runs it affects.\n";
     std::string file;
     dem::study::CalibrateOptions opt;
     for (int i = 1; i < argc; ++i) {

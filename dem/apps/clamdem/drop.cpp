@@ -12,11 +12,38 @@
 //   time: {step: 0}                 s; 0: the largest step the guard allows
 //   force_interval: 1e-6            s, recording interval of the plate force
 //   fracture: {crack_length: 3e-3}  m
-//   plate: {material: stainless_steel}
+//   plate: {material: stainless_steel,
+//           support: {stiffness: 0, mass: 0.1, damping_ratio: 0}}
+//                                   stiffness k N/m >= 0 (0: rigid fixed plate),
+//                                   mass m_p kg (0, 100], damping_ratio zeta [0, 2]:
+//                                   m_p u'' = F_w - k u - 2 zeta sqrt(k m_p) u'
+//                                   (F_w: contact force on the plate, along z);
+//                                   force.csv stays the contact force
+//   air_drag: {drag_coefficient: 0, air_density: 1.204, frontal_area: 0}
+//                                   C_d [0, 5], rho kg/m^3 [0, 10], A m^2 (0: pi/4 dx dy
+//                                   of the placed clam's bounding box, radii included);
+//                                   v0 = v_t sqrt(1 - exp(-2 g h / v_t^2)),
+//                                   v_t = sqrt(2 m g / (rho C_d A)); C_d = 0: sqrt(2 g h)
+//   specimen: {size_scale: 1, density_scale: 1}
+//                                   each [0.5, 2]: positions about the centre of mass and
+//                                   both radii x s; clam material densities x d
+//                                   (mass s^3 d m_model); the plate's material unchanged
+//   tilt: {angle: 0, azimuth: 0}    degrees, angle [0, 90], azimuth [0, 360): after the
+//                                   orientation, a rotation by angle about the
+//                                   horizontal axis (cos az, sin az, 0)
 //   measurement: {load_cell: {enabled: true, natural_frequency: 500, damping_ratio: 0.1},
 //                 gauge: {filter_order: 2, cutoff: 100, sample_rate: 1000, phase: 0, averaging: 1}}
 //   physics: {...}                  merged over the model's physics, e.g.
-//                                   {bonds: {shell-shell: {normal_strength: 8e6}}}
+//                                   {bonds: {shell-shell: {normal_strength: 8e6}}};
+//                                   interactions by pair (either order), e.g.
+//                                   {interactions: {shell-stainless_steel: {rolling_friction: 0.3}}};
+//                                   an unknown pair is an error. Bond types also take
+//                                   strength_weibull_modulus: m (0 off, else [1, 100]; w =
+//                                   lambda (-ln U)^(1/m), mean 1, on sigma_c and tau_c) with
+//                                   bonds.scatter_seed: 1, and rate_coefficient: C [0, 10] and
+//                                   reference_rate: 1 (1/s): strengths x (1 + C ln(max(1,
+//                                   |v_n|/L / reference_rate))); see bond/strength_scatter.hpp
+//                                   and bond/rate_strength.hpp
 //   output: {directory: results, vtk_interval: 5e-5 (0: off)}
 //   threads: 0
 // Command-line overrides: --output DIR --height H --orientation O --seed S.
@@ -58,7 +85,7 @@ DropInput read_input(const std::filesystem::path& file)
 {
     const io::YamlNode top = io::YamlNode::load(file);
     top.keys({"model", "height", "orientation", "seed", "gap", "settle_time", "max_time", "time", "force_interval",
-              "fracture", "plate", "measurement", "physics", "output", "threads"});
+              "fracture", "plate", "air_drag", "specimen", "tilt", "measurement", "physics", "output", "threads"});
     const auto base = file.parent_path();
     DropInput in;
     auto& s = in.s;
@@ -80,27 +107,33 @@ DropInput read_input(const std::filesystem::path& file)
         f.keys({"crack_length"});
         s.crack_length = f.get("crack_length", s.crack_length, 0, 1);
         const io::YamlNode pl = top.section("plate");
-        pl.keys({"material"});
+        pl.keys({"material", "support"});
         s.plate_material = pl.get_str("material", s.plate_material);
+        const io::YamlNode su = pl.section("support");
+        su.keys({"stiffness", "mass", "damping_ratio"});
+        auto& S = s.plate_support;
+        S.stiffness = su.get("stiffness", S.stiffness, 0, 1e15);
+        S.mass = su.get("mass", S.mass, 0, 100, true);
+        S.damping_ratio = su.get("damping_ratio", S.damping_ratio, 0, 2);
     }
     {
-        const io::YamlNode m = top.section("measurement");
-        m.keys({"load_cell", "gauge"});
-        const io::YamlNode lc = m.section("load_cell");
-        lc.keys({"enabled", "natural_frequency", "damping_ratio"});
-        auto& L = s.chain.load_cell;
-        L.enabled = lc.get_bool("enabled", L.enabled);
-        L.natural_frequency = lc.get("natural_frequency", L.natural_frequency, 0, 1e7, true);
-        L.damping_ratio = lc.get("damping_ratio", L.damping_ratio, 0, 2, true);
-        const io::YamlNode g = m.section("gauge");
-        g.keys({"filter_order", "cutoff", "sample_rate", "phase", "averaging"});
-        auto& G = s.chain.gauge;
-        G.filter_order = static_cast<int>(g.get_int("filter_order", G.filter_order, 0, 8));
-        G.cutoff = g.get("cutoff", G.cutoff, 0, 1e7, true);
-        G.sample_rate = g.get("sample_rate", G.sample_rate, 0, 1e8, true);
-        G.phase = g.get("phase", G.phase, 0, 0.999999);
-        G.averaging = static_cast<int>(g.get_int("averaging", G.averaging, 1, 100000));
+        const io::YamlNode a = top.section("air_drag");
+        a.keys({"drag_coefficient", "air_density", "frontal_area"});
+        auto& D = s.air_drag;
+        D.drag_coefficient = a.get("drag_coefficient", D.drag_coefficient, 0, 5);
+        D.air_density = a.get("air_density", D.air_density, 0, 10);
+        D.frontal_area = a.get("frontal_area", D.frontal_area, 0, 1e3);
+        const io::YamlNode sp = top.section("specimen");
+        sp.keys({"size_scale", "density_scale"});
+        s.size_scale = sp.get("size_scale", s.size_scale, 0.5, 2);
+        s.density_scale = sp.get("density_scale", s.density_scale, 0.5, 2);
+        const io::YamlNode t = top.section("tilt");
+        t.keys({"angle", "azimuth"});
+        s.tilt_angle = t.get("angle", s.tilt_angle, 0, 90);
+        s.tilt_azimuth = t.get("azimuth", s.tilt_azimuth, 0, 360);
+        if (s.tilt_azimuth == 360) t.child("azimuth").fail("360 degrees is outside the accepted range [0, 360)");
     }
+    s.chain = experiments::read_chain(top.section("measurement"));
     if (top.has("physics")) {
         const io::YamlNode ph = top.child("physics");
         ph.keys({"materials", "interactions", "contact", "bonds"});
@@ -239,8 +272,9 @@ int cmd_drop(int argc, char** argv)
         // Rewrite the case with the step used, so `clamdem run case.yaml` repeats it.
         experiments::write_drop_case(model, s, in.physics_override, dt, dir);
     }
+    const experiments::DropImpact impact = experiments::drop_impact(model, s, in.physics_override);
     std::cout << "clamdem drop: " << model.name << ", " << sim.particles.size() << " particles, " << sim.bonds.size()
-              << " bonds, h = " << s.height << " m (v0 = " << std::sqrt(2 * 9.81 * s.height) << " m/s), "
+              << " bonds, h = " << s.height << " m (v0 = " << impact.speed << " m/s), "
               << s.orientation << ", dt = " << dt << " s (allowed " << tr.allowed << " s, " << tr.limiting << ")\n";
 
     io::PvdSeries pvd_p(dir / "particles.pvd"), pvd_b(dir / "bonds.pvd");
@@ -272,6 +306,28 @@ int cmd_drop(int argc, char** argv)
     j["height_m"] = s.height;
     j["orientation"] = s.orientation;
     j["seed"] = static_cast<std::int64_t>(s.seed);
+    j["impact"]["speed_m_s"] = impact.speed;
+    j["impact"]["free_fall_speed_m_s"] = impact.free_fall_speed;
+    j["impact"]["air_drag"]["drag_coefficient"] = s.air_drag.drag_coefficient;
+    j["impact"]["air_drag"]["air_density_kg_m3"] = s.air_drag.air_density;
+    j["impact"]["air_drag"]["frontal_area_m2"] = impact.frontal_area;
+    j["impact"]["air_drag"]["frontal_area_from"] = impact.area_from_clam ? "projected area of the placed clam" : "input";
+    j["impact"]["air_drag"]["mass_kg"] = impact.mass;
+    if (std::isfinite(impact.terminal_speed)) j["impact"]["air_drag"]["terminal_speed_m_s"] = impact.terminal_speed;
+    else j["impact"]["air_drag"]["terminal_speed_m_s"] = nullptr;  // no drag
+    j["specimen"]["size_scale"] = s.size_scale;
+    j["specimen"]["density_scale"] = s.density_scale;
+    j["tilt"]["angle_deg"] = s.tilt_angle;
+    j["tilt"]["azimuth_deg"] = s.tilt_azimuth;
+    j["plate"]["material"] = s.plate_material;
+    j["plate"]["support"]["stiffness_N_m"] = s.plate_support.stiffness;
+    if (!s.plate_support.rigid()) {
+        j["plate"]["support"]["mass_kg"] = s.plate_support.mass;
+        j["plate"]["support"]["damping_ratio"] = s.plate_support.damping_ratio;
+        j["plate"]["support"]["min_displacement_m"] = r.plate_min_displacement;
+        j["plate"]["support"]["final_velocity_m_s"] = r.plate_velocity;
+        j["plate"]["support"]["support_impulse_N_s"] = r.support_impulse;
+    }
     j["particles"] = sim.particles.size();
     j["bonds"] = sim.bonds.size();
     j["mass_kg"] = r.mass;
@@ -284,6 +340,9 @@ int cmd_drop(int argc, char** argv)
     j["restitution_effective"] = r.e_eff;
     j["impulse_N_s"] = r.impulse;
     j["momentum_check_N_s"] = r.mass * (r.v_after - r.v_before) + r.mass * 9.81 * r.end_time;
+    if (!s.plate_support.rigid())  // clam + plate + support: zero up to round-off
+        j["momentum_balance_clam_plate_N_s"] = r.mass * (r.v_final - r.v_before) + s.plate_support.mass * r.plate_velocity
+                                               + r.mass * 9.81 * r.end_time - r.support_impulse;
     j["contact"]["start_s"] = r.contact_start;
     j["contact"]["end_s"] = r.contact_end;
     j["contact"]["duration_s"] = r.contact_end >= 0 ? r.contact_end - r.contact_start : 0.0;

@@ -26,10 +26,11 @@
 //
 // Each specimen's resolved drop YAML (model as an absolute path, height,
 // orientation, seed, physics) is a job `clamdem drop {input} --output {dir}`;
-// its cache key includes that text and the model's model.yaml and
-// particles.csv, so a rebuilt model reruns and an interrupted batch resumes
-// (and the absolute path of this clamdem executable, which runs the drops;
-// a rebuilt clamdem at the same path does not rerun them).
+// its cache key includes that text, the model's model.yaml and particles.csv
+// (Job::depends) and the content of this clamdem executable and the
+// libclamdem it loads (study::program_fingerprint, hashed once, in
+// Job::salt), so a rebuilt model or clamdem reruns the drops and an
+// interrupted batch resumes.
 // Writes into output: specimens.csv, fracture_rate.csv/.svg,
 // peak_force.csv/.svg (the 130 cm specimens), batch_summary.json.
 #include "commands.hpp"
@@ -249,6 +250,7 @@ int cmd_drop_batch(int argc, char** argv)
     std::vector<Specimen> spec;
     std::vector<study::Job> jobs;
     const std::string exe = self_exe().string();
+    const std::string exe_salt = study::program_fingerprint(exe);  // once: the exe and libclamdem are MBs
     for (std::size_t ih = 0; ih < heights.size(); ++ih)
         for (int k = 0; k < specimens; ++k) {
             Specimen s;
@@ -277,6 +279,7 @@ int cmd_drop_batch(int argc, char** argv)
             j.input_file = "drop.in.yaml";  // drop.cpp writes its resolved drop.yaml beside it
             j.command = {exe, "drop", "{input}", "--output", "{dir}"};
             j.depends = {model_dir / "model.yaml", model_dir / "particles.csv"};
+            j.salt = exe_salt;
             jobs.push_back(j);
             spec.push_back(s);
         }

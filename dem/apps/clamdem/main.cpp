@@ -17,7 +17,10 @@ void usage(std::ostream& o)
          "  build CLAM.yaml   build a dual-layer clam model\n"
          "  drop DROP.yaml    drop test of a clam model onto a plate\n"
          "  drop-batch BATCH.yaml  drop tests over heights x specimens (fracture rate, peak force)\n"
-         "  calibrate STUDY.yaml  design of experiments and response-surface calibration\n";
+         "  calibrate STUDY.yaml  design of experiments and response-surface calibration\n"
+         "  compare MODEL.yaml DATA.yaml   the model against measurements (report.html)\n"
+         "  diagnose MODEL.yaml DATA.yaml  which missing physical effect explains the misfit\n"
+         "  synth SYNTH.yaml   synthetic measurements with a hidden effect, from the simulator\n";
 }
 }  // namespace
 
@@ -34,6 +37,9 @@ int main(int argc, char** argv)
         if (!std::strcmp(argv[1], "drop")) return clamdem::cmd_drop(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "drop-batch")) return clamdem::cmd_drop_batch(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "calibrate")) return clamdem::cmd_calibrate(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "compare")) return clamdem::cmd_compare(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "diagnose")) return clamdem::cmd_diagnose(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "synth")) return clamdem::cmd_synth(argc - 1, argv + 1);
     } catch (const dem::InputError& e) {
         std::cerr << "clamdem: input error: " << e.what() << "\n";
         return 3;

@@ -1,5 +1,7 @@
 #include "dem/bond/parallel_bond.hpp"
 
+#include "dem/bond/rate_strength.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -92,6 +94,10 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
         inv_sig[t] = 1.0 / types[t].normal_strength;
         inv_tau[t] = 1.0 / types[t].shear_strength;
     }
+    // Strength modifiers: both branches are skipped when off.
+    const bool scatter = !bonds.strength_factor.empty();
+    bool any_rate = false;
+    for (const BondType& t : types) any_rate = any_rate || t.rate_coefficient > 0.0;
     std::size_t n_broken = 0;
 #pragma omp parallel for schedule(static) reduction(+ : n_broken)
     for (long k = 0; k < nb; ++k) {
@@ -134,8 +140,18 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
         const double Mt = bonds.Mt[k] - t.shear_stiffness * J * wt * dt;
         Mb += -t.normal_stiffness * I * dt * wb;
 
-        const double is = static_cast<std::size_t>(ty) < ncache ? inv_sig[ty] : 1.0 / t.normal_strength;
-        const double it = static_cast<std::size_t>(ty) < ncache ? inv_tau[ty] : 1.0 / t.shear_strength;
+        double is = static_cast<std::size_t>(ty) < ncache ? inv_sig[ty] : 1.0 / t.normal_strength;
+        double it = static_cast<std::size_t>(ty) < ncache ? inv_tau[ty] : 1.0 / t.shear_strength;
+        if (scatter || any_rate) {
+            double f = scatter ? bonds.strength_factor[k] : 1.0;
+            if (any_rate && t.rate_coefficient > 0.0)
+                f *= rate_strength_factor(t.rate_coefficient, std::fabs(vn) / L, t.reference_rate);
+            if (f != 1.0) {
+                const double g = 1.0 / f;
+                is *= g;
+                it *= g;
+            }
+        }
         const BondStress st_ = stress_of(Fn, Fs.norm(), Mt, Mb.norm(), 1.0 / rb, is, it, opt.absolute_tension);
         bonds.utilisation[k] = st_.utilisation;
         bonds.Fn[k] = Fn;

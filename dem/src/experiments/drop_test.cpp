@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <random>
 
 namespace dem::experiments {
@@ -34,27 +35,74 @@ Eigen::Matrix3d drop_orientation(const std::string& name, std::uint64_t seed)
     throw InputError("orientation '" + name + "' is not accepted; valid: flat, anterior, posterior, dorsal, ventral, random");
 }
 
+Eigen::Matrix3d drop_tilt(double angle_deg, double azimuth_deg)
+{
+    if (!(angle_deg >= 0 && angle_deg <= 90))
+        throw InputError("drop: tilt.angle = " + std::to_string(angle_deg) + " degrees is outside [0, 90]");
+    if (!(azimuth_deg >= 0 && azimuth_deg < 360))
+        throw InputError("drop: tilt.azimuth = " + std::to_string(azimuth_deg) + " degrees is outside [0, 360)");
+    const double az = azimuth_deg * pi / 180;
+    return Eigen::AngleAxisd(angle_deg * pi / 180, Vec3(std::cos(az), std::sin(az), 0)).toRotationMatrix();
+}
+
+Eigen::Matrix3d drop_rotation(const DropSettings& s)
+{
+    const Eigen::Matrix3d R = drop_orientation(s.orientation, s.seed);
+    const Eigen::Matrix3d T = drop_tilt(s.tilt_angle, s.tilt_azimuth);
+    return s.tilt_angle == 0 ? R : Eigen::Matrix3d(T * R);  // no tilt: R exactly
+}
+
 namespace {
 
+constexpr double g_earth = 9.81;  // m/s^2, as the case's gravity
+
+// True when `key` names the pair [pa, pb] as "A-B" (either order); material
+// names may contain dashes, so every split point is tried.
+bool names_pair(const std::string& key, const std::string& pa, const std::string& pb)
+{
+    for (std::size_t d = key.find('-'); d != std::string::npos; d = key.find('-', d + 1)) {
+        const std::string a = key.substr(0, d), b = key.substr(d + 1);
+        if ((pa == a && pb == b) || (pa == b && pb == a)) return true;
+    }
+    return false;
+}
+
+// Merges the fields of `over` into every entry of the list `list` whose
+// `pair` is named by `key`; false when none matches.
+bool merge_into_pair(YAML::Node list, const std::string& key, const YAML::Node& over)
+{
+    bool found = false;
+    for (auto t : list) {
+        if (!t["pair"].IsSequence() || t["pair"].size() != 2) continue;
+        if (!names_pair(key, t["pair"][0].as<std::string>(), t["pair"][1].as<std::string>())) continue;
+        for (const auto& f : over) t[f.first.as<std::string>()] = f.second;
+        found = true;
+    }
+    return found;
+}
+
 // Merges `over` into `base`: maps recursively; `bonds` entries named
-// "A-B" update the bond type with pair [A, B] (either order).
+// "A-B" update the bond type with pair [A, B] (either order), and an
+// `interactions` map of "A-B" entries updates the interactions list.
 void merge_physics(YAML::Node base, const YAML::Node& over, const std::string& path)
 {
     for (const auto& kv : over) {
         const std::string key = kv.first.as<std::string>();
-        if (path == "bonds" && key != "formation_time" && key != "tension" && key != "types") {
-            const auto dash = key.find('-');
-            if (dash == std::string::npos) throw InputError("physics override bonds." + key + ": expected a bond type name like shell-shell");
-            const std::string a = key.substr(0, dash), b = key.substr(dash + 1);
-            bool found = false;
-            for (auto t : base["types"]) {
-                const std::string pa = t["pair"][0].as<std::string>(), pb = t["pair"][1].as<std::string>();
-                if ((pa == a && pb == b) || (pa == b && pb == a)) {
-                    for (const auto& f : kv.second) t[f.first.as<std::string>()] = f.second;
-                    found = true;
-                }
+        if (path == "bonds" && key != "formation_time" && key != "tension" && key != "scatter_seed" && key != "types") {
+            if (key.find('-') == std::string::npos) throw InputError("physics override bonds." + key + ": expected a bond type name like shell-shell");
+            if (!kv.second.IsMap()) throw InputError("physics override bonds." + key + ": expected a map of bond-type keys");
+            if (!merge_into_pair(base["types"], key, kv.second)) throw InputError("physics override bonds." + key + ": no such bond type in the model");
+            continue;
+        }
+        if (path.empty() && key == "interactions" && kv.second.IsMap()) {
+            for (const auto& e : kv.second) {
+                const std::string pair = e.first.as<std::string>();
+                const std::string where = "physics override interactions." + pair;
+                if (pair.find('-') == std::string::npos) throw InputError(where + ": expected a material pair like shell-stainless_steel");
+                if (!e.second.IsMap()) throw InputError(where + ": expected a map of interaction keys (restitution, static_friction, rolling_friction)");
+                if (!merge_into_pair(base["interactions"], pair, e.second))
+                    throw InputError(where + ": the model has no interactions entry for this material pair");
             }
-            if (!found) throw InputError("physics override bonds." + key + ": no such bond type in the model");
             continue;
         }
         if (kv.second.IsMap() && base[key].IsMap()) merge_physics(base[key], kv.second, path.empty() ? key : path + "." + key);
@@ -62,36 +110,108 @@ void merge_physics(YAML::Node base, const YAML::Node& over, const std::string& p
     }
 }
 
+void check_settings(const DropSettings& s)
+{
+    auto range = [](const char* key, double v, double lo, double hi, const char* unit) {
+        if (!(v >= lo && v <= hi))
+            throw InputError(std::string("drop: ") + key + " = " + std::to_string(v) + unit + " is outside [" +
+                             std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    };
+    range("height", s.height, 0.01, 10, " m");
+    range("specimen.size_scale", s.size_scale, 0.5, 2, "");
+    range("specimen.density_scale", s.density_scale, 0.5, 2, "");
+    range("air_drag.drag_coefficient", s.air_drag.drag_coefficient, 0, 5, "");
+    range("air_drag.air_density", s.air_drag.air_density, 0, 10, " kg/m^3");
+    range("air_drag.frontal_area", s.air_drag.frontal_area, 0, 1e3, " m^2");
+    drop_tilt(s.tilt_angle, s.tilt_azimuth);
+    check_plane_support(s.plate_support);
+}
+
+// The clam as placed in the case: scaled, rotated, resting `gap` above the
+// plate, with the merged physics and the impact state.
+struct Placement {
+    YAML::Node physics;
+    std::vector<Vec3> x;
+    std::vector<double> radius, contact_radius;
+    DropImpact impact;
+};
+
+Placement place(const clam::ClamModel& m, const DropSettings& s, const std::string& override_yaml)
+{
+    check_settings(s);
+    Placement P;
+    P.physics = YAML::Load(m.physics_yaml);
+    if (!override_yaml.empty()) {
+        const YAML::Node over = YAML::Load(override_yaml);
+        if (over.IsMap()) merge_physics(P.physics, over, "");
+    }
+    // Density scale on the clam's particle materials (a shared plate material
+    // would not matter: a wall has no mass).
+    std::vector<double> density(m.material_names.size());
+    for (std::size_t k = 0; k < m.material_names.size(); ++k) {
+        YAML::Node mat = P.physics["materials"][m.material_names[k]];
+        if (!mat.IsMap() || !mat["density"]) throw InputError("drop: the model's physics has no density for material '" + m.material_names[k] + "'");
+        if (s.density_scale != 1) mat["density"] = s.density_scale * mat["density"].as<double>();
+        density[k] = mat["density"].as<double>();
+    }
+    const Eigen::Matrix3d R = drop_rotation(s);
+    const double sc = s.size_scale;
+    P.x.resize(m.size());
+    P.radius = m.radius;
+    P.contact_radius = m.contact_radius;
+    double zmin = 1e30;
+    Vec3 lo = Vec3::Constant(1e30), hi = Vec3::Constant(-1e30);
+    double mass = 0;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+        if (sc != 1) {
+            P.x[i] = R * (sc * (m.x[i] - m.centre_of_mass));
+            P.radius[i] *= sc;
+            P.contact_radius[i] *= sc;
+        } else {
+            P.x[i] = R * (m.x[i] - m.centre_of_mass);
+        }
+        const double r = P.radius[i];
+        zmin = std::min(zmin, P.x[i].z() - r);
+        lo = lo.cwiseMin(P.x[i] - Vec3::Constant(r));
+        hi = hi.cwiseMax(P.x[i] + Vec3::Constant(r));
+        mass += density[m.material[i]] * 4.0 / 3.0 * pi * r * r * r;  // as ParticleStore::finalise
+    }
+    for (auto& xi : P.x) xi.z() = xi.z() - zmin + s.gap;  // this rounding order, as before
+    DropImpact& I = P.impact;
+    I.mass = mass;
+    I.area_from_clam = !(s.air_drag.frontal_area > 0);
+    I.frontal_area = I.area_from_clam ? pi / 4 * (hi.x() - lo.x()) * (hi.y() - lo.y()) : s.air_drag.frontal_area;
+    const auto& d = s.air_drag;
+    I.terminal_speed = terminal_speed(mass, g_earth, d.drag_coefficient, d.air_density, I.frontal_area);
+    I.free_fall_speed = std::sqrt(2 * g_earth * s.height);
+    I.speed = impact_speed(s.height, mass, g_earth, d.drag_coefficient, d.air_density, I.frontal_area);
+    return P;
+}
+
 }  // namespace
+
+DropImpact drop_impact(const clam::ClamModel& model, const DropSettings& s, const std::string& physics_override)
+{
+    return place(model, s, physics_override).impact;
+}
 
 std::filesystem::path write_drop_case(const clam::ClamModel& m, const DropSettings& s, const std::string& override_yaml,
                                       double time_step, const std::filesystem::path& dir)
 {
-    if (!(s.height >= 0.01 && s.height <= 10)) throw InputError("drop: height " + std::to_string(s.height) + " m is outside [0.01, 10]");
+    const Placement P = place(m, s, override_yaml);
     std::filesystem::create_directories(dir);
-    const Eigen::Matrix3d R = drop_orientation(s.orientation, s.seed);
-    std::vector<Vec3> x(m.size());
-    double zmin = 1e30;
-    for (std::size_t i = 0; i < m.size(); ++i) {
-        x[i] = R * (m.x[i] - m.centre_of_mass);
-        zmin = std::min(zmin, x[i].z() - m.radius[i]);
-    }
-    const double v0 = std::sqrt(2 * 9.81 * s.height);
+    const double v0 = P.impact.speed;
     std::string csv = "id,material,x,y,z,radius,contact_radius,vx,vy,vz,region\n";
     char line[320];
     for (std::size_t i = 0; i < m.size(); ++i) {
         std::snprintf(line, sizeof line, "%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,0,0,%.17g,%d\n",
-                      static_cast<unsigned long long>(m.id[i]), m.material_names[m.material[i]].c_str(), x[i].x(),
-                      x[i].y(), x[i].z() - zmin + s.gap, m.radius[i], m.contact_radius[i], -v0, m.region[i]);
+                      static_cast<unsigned long long>(m.id[i]), m.material_names[m.material[i]].c_str(), P.x[i].x(),
+                      P.x[i].y(), P.x[i].z(), P.radius[i], P.contact_radius[i], -v0, m.region[i]);
         csv += line;
     }
     io::write_file_atomic(dir / "particles.csv", csv);
 
-    YAML::Node c = YAML::Load(m.physics_yaml);
-    if (!override_yaml.empty()) {
-        const YAML::Node over = YAML::Load(override_yaml);
-        if (over.IsMap()) merge_physics(c, over, "");
-    }
+    YAML::Node c = P.physics;
     c["particles"]["file"] = "particles.csv";
     YAML::Node plate;
     plate["name"] = "plate";
@@ -133,6 +253,12 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
     r.v_before = com_vz();
     r.energy_before = sim.energies();
     const double dt = sim.settings.time_step;
+    // Compliant plate: its contact half-kicks bracket each particle step, and
+    // the spring-dashpot sub-step moves the wall before it (plane_support.hpp).
+    const bool sprung = !s.plate_support.rigid();
+    if (sprung && plate >= sim.planes.size()) throw InputError("drop: plate.support needs the plate to be a plane wall");
+    std::optional<SupportedPlane> support;
+    if (sprung) support.emplace(s.plate_support, sim.planes[plate], dt);
     const long per_bin = std::max(1L, std::lround(s.force_interval / dt));
     r.force_dt = per_bin * dt;
     double bin_sum = 0;
@@ -140,7 +266,12 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
     bool touched = false;
     double separated_at = -1;
     while (sim.time() < s.max_time - 0.5 * dt) {
+        if (sprung) {
+            support->kick(sim.wall_loads()[plate].force, 0.5 * dt);
+            support->drift(sim.planes[plate], sim.time() + dt);
+        }
         sim.step();
+        if (sprung) support->kick(sim.wall_loads()[plate].force, 0.5 * dt);
         const double F = -sim.wall_loads()[plate].force.z();
         r.impulse += F * dt;
         bin_sum += F;
@@ -166,7 +297,13 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
     sim.check_finite();
     r.end_time = sim.time();
     r.steps = sim.step_index();
-    if (!r.separated) r.v_after = com_vz();
+    r.v_final = com_vz();
+    if (!r.separated) r.v_after = r.v_final;
+    if (sprung) {
+        r.plate_velocity = support->velocity();
+        r.plate_min_displacement = support->min_displacement();
+        r.support_impulse = support->support_impulse();
+    }
     r.e_eff = r.v_before != 0 ? r.v_after / -r.v_before : 0;
     r.rebound_height = r.separated && r.v_after > 0 ? r.v_after * r.v_after / (2 * 9.81) : 0;
     r.energy_after = sim.energies();

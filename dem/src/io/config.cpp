@@ -133,16 +133,17 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     // Bonds.
     if (top.has("bonds")) {
         const Ctx b = top.child("bonds");
-        b.keys({"formation_time", "tension", "types"});
+        b.keys({"formation_time", "tension", "scatter_seed", "types"});
         sim.settings.form_bonds = true;
         sim.settings.bond_formation_time = opt_num(b, "formation_time", 0.0, 0.0, 1e9);
         sim.settings.bond_options.absolute_tension = opt_str(b, "tension", "signed", {"signed", "absolute"}) == "absolute";
+        sim.settings.bond_options.scatter_seed = static_cast<std::uint64_t>(b.get_int("scatter_seed", 1, 0, 1L << 53));
         const Ctx types = required(b, "types");
         if (!types.node().IsSequence()) types.fail("expected a list of bond types");
         for (std::size_t k = 0; k < types.node().size(); ++k) {
             const Ctx t = types.item(k);
             t.keys({"pair", "normal_stiffness", "shear_stiffness", "normal_strength", "shear_strength", "radius_factor",
-                    "damping_ratio"});
+                    "damping_ratio", "strength_weibull_modulus", "rate_coefficient", "reference_rate"});
             BondType bt;
             std::tie(bt.material_a, bt.material_b) = read_pair(t, sim.materials);
             bt.name = sim.materials[bt.material_a].name + "-" + sim.materials[bt.material_b].name;
@@ -153,6 +154,11 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
             bt.shear_strength = required(t, "shear_strength").num(0, 1e40, true);
             bt.radius_factor = opt_num(t, "radius_factor", 1.0, 0.0, 10.0, true);
             bt.damping_ratio = opt_num(t, "damping_ratio", 0.0, 0.0, 1.0);
+            bt.strength_weibull_modulus = opt_num(t, "strength_weibull_modulus", 0.0, 0.0, 100.0);
+            if (bt.strength_weibull_modulus > 0.0 && bt.strength_weibull_modulus < 1.0)
+                t.child("strength_weibull_modulus").fail("expected 0 (off) or a Weibull modulus in [1, 100]");
+            bt.rate_coefficient = opt_num(t, "rate_coefficient", 0.0, 0.0, 10.0);
+            bt.reference_rate = opt_num(t, "reference_rate", 1.0, 0.0, 1e12, true);
             sim.bond_types.push_back(bt);
         }
     }

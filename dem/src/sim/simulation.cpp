@@ -1,5 +1,6 @@
 #include "dem/sim/simulation.hpp"
 
+#include "dem/bond/strength_scatter.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
 
 #include <algorithm>
@@ -168,6 +169,17 @@ void Simulation::index_bonds()
         sorted.utilisation[s] = bonds.utilisation[k];
     }
     bonds = std::move(sorted);
+    // Weibull strength factors, from the ids (strength_scatter.hpp); only
+    // stored when some bond type has scatter.
+    bool scatter = false;
+    for (const BondType& t : bond_types) scatter = scatter || t.strength_weibull_modulus > 0.0;
+    if (scatter) {
+        bonds.strength_factor.resize(bonds.size());
+        for (std::size_t k = 0; k < bonds.size(); ++k)
+            bonds.strength_factor[k] = bond_strength_factor(settings.bond_options.scatter_seed, particles.id[bonds.a[k]],
+                                                            particles.id[bonds.b[k]],
+                                                            bond_types[bonds.type[k]].strength_weibull_modulus);
+    }
     // Bond gather CSR: filled in bond order, so each particle's partners come
     // out in increasing id (the argument of rebuild_lists()).
     const std::size_t n = particles.size();

@@ -4,6 +4,7 @@
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/csv.hpp"
 #include "dem/io/errors.hpp"
+#include "dem/io/html_report.hpp"
 #include "dem/io/json.hpp"
 #include "dem/io/svg_plot.hpp"
 #include "dem/study/design.hpp"
@@ -135,6 +136,7 @@ struct Response {
     int parallel = 1, threads_per_job = 0;
     double timeout = 0;
     fs::path cache;
+    std::vector<fs::path> depends;  // files whose content enters every run's cache key
     bool runnable() const { return !command.empty(); }
 };
 
@@ -177,6 +179,30 @@ std::string read_text(const fs::path& p)
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+// The model files of a base input with a top-level `model: DIR` (a clamdem
+// drop or jet input), so that a rebuilt model reruns the runs. The path is
+// resolved as the run will resolve it: relative to its input file in
+// <cache>/<key>/, which is one folder below the cache whatever the key.
+std::vector<fs::path> model_files(const Response& R)
+{
+    std::vector<fs::path> files;
+    if (R.base_text.empty()) return files;
+    YAML::Node b;
+    try {
+        b = YAML::Load(R.base_text);
+    } catch (const YAML::Exception&) {
+        return files;  // substitute_yaml reports the error with its line
+    }
+    if (!b.IsMap() || !b["model"] || !b["model"].IsScalar()) return files;
+    const fs::path m = b["model"].as<std::string>();
+    const fs::path dir = (m.is_absolute() ? m : fs::absolute(R.cache) / "key" / m).lexically_normal();
+    // Not a clam model folder (or not built yet: the run reports that itself).
+    if (!fs::is_regular_file(dir / "model.yaml")) return files;
+    for (const char* f : {"model.yaml", "particles.csv"})
+        if (fs::is_regular_file(dir / f)) files.push_back(dir / f);
+    return files;
 }
 
 Study parse_study(const fs::path& file)
@@ -233,7 +259,7 @@ Study parse_study(const fs::path& file)
     if (top.has("response")) {
         const Y r = top.child("response");
         r.keys({"name", "unit", "base", "set", "input_file", "command", "observable", "parallel", "threads_per_job",
-                "timeout", "cache"});
+                "timeout", "cache", "depends"});
         Response& R = s.response;
         if (r.has("name")) R.name = r.child("name").str();
         if (r.has("unit")) R.unit = r.child("unit").str();
@@ -259,6 +285,16 @@ Study parse_study(const fs::path& file)
         if (r.has("threads_per_job")) R.threads_per_job = r.child("threads_per_job").integer(0, 1024);
         if (r.has("timeout")) R.timeout = r.child("timeout").num(0);
         R.cache = s.out / (r.has("cache") ? r.child("cache").str() : "cache");
+        if (r.has("depends")) {
+            const Y dy = r.child("depends");
+            if (!dy.node.IsSequence()) dy.fail("expected a list of files");
+            for (std::size_t i = 0; i < dy.size(); ++i) {
+                const fs::path d = (s.dir / dy.item(i).str()).lexically_normal();
+                if (!fs::is_regular_file(d)) dy.item(i).fail("'" + d.string() + "' is not a readable file");
+                R.depends.push_back(d);
+            }
+        }
+        for (const auto& m : model_files(R)) R.depends.push_back(m);
         if (R.runnable())
             for (const auto& f : s.factors)
                 if (f.keys.empty() && !R.base_text.empty())
@@ -330,11 +366,15 @@ std::string fmt_p(double p)
 
 class Calibration {
 public:
-    Calibration(Study s, const CalibrateOptions& o, std::ostream& log) : s_(std::move(s)), opt_(o), log_(log) {}
+    Calibration(Study s, const CalibrateOptions& o, std::ostream& log)
+        : s_(std::move(s)), opt_(o), log_(log), html_("Calibration report: " + s_.name)
+    {
+    }
 
     int run()
     {
         fs::create_directories(s_.out);
+        html_intro();
         md_ << "# Calibration report: " << s_.name << "\n\n"
             << "Study file: `" << s_.file.string() << "`  \n"
             << "Target: " << fmt(s_.target) << " " << s_.target_unit << " (uncertainty " << fmt(s_.target_unc) << ")  \n"
@@ -351,23 +391,123 @@ public:
         for (const auto& st : s_.stages) {
             log_ << "== stage '" << st.name << "' (" << st.type << ")\n";
             md_ << "## Stage `" << st.name << "` (" << st.type << ")\n\n";
+            html_.heading("Stage " + st.name + " (" + stage_title(st.type) + ")");
             const fs::path dir = s_.out / st.name;
             fs::create_directories(dir);
             State S;
             S.type = st.type;
-            if (st.type == "pb" || st.type == "factorial") screening(st, S, dir);
-            else if (st.type == "steepest") steepest(st, S, dir);
-            else if (st.type == "bbd" || st.type == "ccd") surface(st, S, dir);
-            else if (st.type == "optimise") optimise(st, S, dir);
-            else verify(st, S, dir);
+            try {
+                if (st.type == "pb" || st.type == "factorial") screening(st, S, dir);
+                else if (st.type == "steepest") steepest(st, S, dir);
+                else if (st.type == "bbd" || st.type == "ccd") surface(st, S, dir);
+                else if (st.type == "optimise") optimise(st, S, dir);
+                else verify(st, S, dir);
+            } catch (const std::exception& e) {
+                // The reports still show what was found, above all the design
+                // check that stopped the study.
+                md_ << "**The study stopped here:** " << e.what() << "\n";
+                html_.paragraph(std::string("The study stopped here: ") + e.what(), "fail");
+                summary_.push_back({st.name + ": stopped (" + first_line(e.what()) + ")", "fail"});
+                write_reports();
+                throw;
+            }
             states_[st.name] = std::move(S);
         }
-        io::write_file_atomic(s_.out / "report.md", md_.str());
-        log_ << "report: " << (s_.out / "report.md").string() << "\n";
+        write_reports();
         return 0;
     }
 
 private:
+    static std::string stage_title(const std::string& type)
+    {
+        static const std::map<std::string, std::string> t = {
+            {"pb", "Plackett-Burman screening"}, {"factorial", "two-level factorial"},
+            {"steepest", "path of steepest ascent/descent"}, {"bbd", "Box-Behnken response surface"},
+            {"ccd", "central composite response surface"}, {"optimise", "optimiser"}, {"verify", "verification run"}};
+        return t.at(type);
+    }
+
+    static std::string first_line(const std::string& t) { return t.substr(0, t.find('\n')); }
+
+    void html_intro()
+    {
+        html_.paragraph("Study file: " + s_.file.string() + ". Target: " + fmt(s_.target) + " " + s_.target_unit +
+                        " (uncertainty " + fmt(s_.target_unc) + "). Response: " + s_.response.name +
+                        (s_.response.unit.empty() ? "" : " (" + s_.response.unit + ")") +
+                        "; the error minimised is e = |F_exp - F_sim| / F_exp.");
+        std::vector<std::string> st;
+        for (const auto& g : s_.stages) st.push_back(g.name + ": " + stage_title(g.type));
+        html_.bullets(st);
+        html_.link("report.md", "The same report as Markdown (report.md)");
+        html_.heading("Factors");
+        std::vector<std::vector<io::HtmlCell>> rows;
+        for (const auto& f : s_.factors)
+            rows.push_back({f.f.name, to_string(f.f.coding), fmt(f.f.low), fmt(f.f.high), fmt(f.fixed_value()), f.f.unit,
+                            join(f.keys)});
+        html_.table({"factor", "coding", "low (-1)", "high (+1)", "fixed value when not varied", "unit", "model key(s)"}, rows,
+                    "Factors in actual units; coded -1 and +1 are the low and high values");
+    }
+
+    void write_reports()
+    {
+        html_.heading("Summary");
+        std::vector<std::vector<io::HtmlCell>> rows;
+        for (const auto& [text, css] : summary_) rows.push_back({io::HtmlCell(text, css)});
+        html_.table({"stage: result"}, rows);
+        io::write_file_atomic(s_.out / "report.md", md_.str());
+        html_.write(s_.out / "report.html");
+        log_ << "report: " << (s_.out / "report.md").string() << " and " << (s_.out / "report.html").string() << "\n";
+    }
+
+    // The design table (coded and actual units) in the HTML report. Rows that
+    // repeat a non-centre point are marked: as failures when the design check
+    // calls them duplicates, else as notes (replicates).
+    void design_table_html(const State& S, const std::string& caption, const std::vector<double>* predicted = nullptr,
+                           std::size_t best = static_cast<std::size_t>(-1), const DesignCheck* check = nullptr)
+    {
+        bool dup_error = false;
+        if (check)
+            for (const auto& i : check->issues) dup_error |= i.kind == "duplicate" && i.severity == "error";
+        const std::string rep_css = dup_error ? "fail" : "note";
+        std::vector<std::string> h{"run"};
+        for (const auto& f : S.box) h.push_back(f.name + " coded");
+        for (const auto& f : S.box) h.push_back(f.name + " actual" + (f.unit.empty() ? "" : " (" + f.unit + ")"));
+        h.push_back(s_.response.name + (s_.response.unit.empty() ? "" : " (" + s_.response.unit + ")"));
+        if (predicted) h.push_back("predicted");
+        h.push_back("e (%)");
+        std::map<std::vector<double>, int> count;
+        for (const auto& x : S.coded) ++count[x];
+        std::vector<std::vector<io::HtmlCell>> rows;
+        bool repeats = false;
+        for (std::size_t i = 0; i < S.coded.size(); ++i) {
+            const bool centre = std::all_of(S.coded[i].begin(), S.coded[i].end(), [](double v) { return v == 0; });
+            const bool repeated = !centre && count[S.coded[i]] > 1;
+            repeats |= repeated;
+            const std::string css = i == best ? "ok" : "";
+            std::vector<io::HtmlCell> r{io::HtmlCell(std::to_string(S.labels[i]), repeated ? rep_css : css)};
+            for (double v : S.coded[i]) r.emplace_back(fmt(v), css);
+            for (double v : S.actual[i]) r.emplace_back(fmt(v), css);
+            r.emplace_back(fmt(S.y[i]), css);
+            if (predicted) r.emplace_back(fmt((*predicted)[i]), css);
+            r.emplace_back(fmt(100 * relative_error(S.y[i], s_.target), 3), css);
+            rows.push_back(r);
+        }
+        html_.table(h, rows, caption);
+        if (repeats)
+            html_.paragraph(dup_error ? "Runs marked in red repeat another non-centre point: duplicates that the design "
+                                        "does not have (see the design check)."
+                                      : "Runs marked in yellow repeat another non-centre point of the table (replicates).",
+                            rep_css);
+    }
+
+    // A p value cell: significant at 5 % is marked.
+    static io::HtmlCell p_cell(double p) { return io::HtmlCell(fmt_p(p), std::isfinite(p) && p < 0.05 ? "ok" : ""); }
+
+    void stage_files(const Stage& st, std::initializer_list<const char*> files)
+    {
+        for (const auto* f : files) html_.link(st_rel(st, f), "Data: " + st_rel(st, f));
+    }
+
     // Factors of a stage (default: all), with their stage box.
     void stage_factors(const Stage& st, State& S)
     {
@@ -483,10 +623,13 @@ private:
         log_ << "table " << p.string() << ": " << S.coded.size() << " runs, response column '" << rc << "'\n";
         md_ << "Design and responses read from `" << ty.str() << "` (" << S.coded.size() << " runs, "
             << (actual ? "actual" : "coded") << " units, response column `" << rc << "`).\n\n";
+        html_.paragraph("Design and responses read from " + ty.str() + " (" + std::to_string(S.coded.size()) + " runs, " +
+                        (actual ? "actual" : "coded") + " units, response column " + rc + "); nothing was simulated.");
         if (st.y.has("corrections")) {
             const Y cy = st.y.child("corrections");
             if (!cy.node.IsSequence()) cy.fail("expected a list of {run, coded}");
             md_ << "Corrections applied before the analysis:\n\n";
+            std::vector<std::vector<io::HtmlCell>> rows;
             for (std::size_t i = 0; i < cy.size(); ++i) {
                 const Y c = cy.item(i);
                 c.keys({"run", "coded", "response", "note"});
@@ -504,9 +647,13 @@ private:
                 if (c.has("response")) S.y[r] = c.child("response").num();
                 md_ << "- run " << run << ": " << before << " -> " << format_point(S.coded[r])
                     << (c.has("note") ? " (" + c.child("note").str() + ")" : "") << "\n";
+                rows.push_back({std::to_string(run), io::HtmlCell(before, "fail"), io::HtmlCell(format_point(S.coded[r]), "ok"),
+                                c.has("note") ? c.child("note").str() : ""});
                 log_ << "correction: run " << run << " " << before << " -> " << format_point(S.coded[r]) << "\n";
             }
             md_ << "\n";
+            html_.table({"run", "as in the table (coded)", "corrected (coded)", "note"}, rows,
+                        "Corrections applied before the analysis (" + join(names(S)) + ")");
         }
     }
 
@@ -543,6 +690,8 @@ private:
                 for (const auto& [k, v] : vals) j.input_text += k + ": " + fmt(v, 17) + "\n";
             }
             j.command = R.command;
+            j.depends = R.depends;
+            j.salt = program_salt();
             jobs.push_back(j);
         }
         RunnerOptions ro;
@@ -570,6 +719,14 @@ private:
         return y;
     }
 
+    // The content of the program the runs call (and the libclamdem it
+    // loads), hashed once per study, so that a rebuilt clamdem reruns them.
+    const std::string& program_salt()
+    {
+        if (!program_salt_) program_salt_ = program_fingerprint(s_.response.command.at(0));
+        return *program_salt_;
+    }
+
     void design_or_table(const Stage& st, State& S, const Design& d)
     {
         if (st.y.has("table")) {
@@ -583,6 +740,8 @@ private:
             dirs_ = dirs;
             md_ << "Design generated: " << d.kind << ", " << d.coded.size() << " runs, run by `" << join(s_.response.command)
                 << "` (observable `" << s_.response.observable << "`).\n\n";
+            html_.paragraph("Design generated: " + d.kind + ", " + std::to_string(d.coded.size()) + " runs, run by " +
+                            join(s_.response.command) + " (observable " + s_.response.observable + ").");
         }
         S.actual = to_actual(S.box, S.coded);
     }
@@ -594,13 +753,37 @@ private:
         if (c.issues.empty()) md_ << "- no problems found\n";
         for (const auto& i : c.issues) md_ << "- **" << i.severity << "**: " << i.message << "\n";
         md_ << "\n";
+        const bool allow = st.y.has("allow_design_errors") && st.y.child("allow_design_errors").boolean();
+        html_.heading("Design check", 3);
+        if (c.issues.empty()) {
+            html_.paragraph("Design check: no problems found; the table is the design it claims to be.", "ok");
+        } else {
+            std::vector<std::vector<io::HtmlCell>> rows;
+            for (const auto& i : c.issues) {
+                const std::string css = i.severity == "error" ? "fail" : "note";
+                rows.push_back({io::HtmlCell(i.severity, css), i.kind, io::HtmlCell(i.message, css)});
+            }
+            html_.table({"severity", "kind", "finding"}, rows, "Design check: is the table the design it claims to be?");
+            if (!c.ok())
+                html_.paragraph(allow ? "The table is NOT the design it claims to be. It is analysed anyway "
+                                        "(allow_design_errors: true): read the results below with that in mind."
+                                      : "The table is NOT the design it claims to be, so the study stops here. Fix the "
+                                        "table, give corrections: [{run: N, coded: [...]}], or set allow_design_errors: true.",
+                                "fail");
+            else
+                html_.paragraph("Warnings only: the analysis goes on.", "note");
+        }
         if (!c.ok()) {
-            const bool allow = st.y.has("allow_design_errors") && st.y.child("allow_design_errors").boolean();
             if (!allow)
                 throw std::runtime_error("stage '" + st.name + "': the table is not a valid design:\n" + c.report() +
                                          "Fix the table, give `corrections: [{run: N, coded: [...]}]`, or set "
                                          "`allow_design_errors: true` to analyse it as it is.");
             log_ << "warning: stage '" << st.name << "': analysing despite the design errors (allow_design_errors)\n";
+            std::size_t n = 0;
+            for (const auto& i : c.issues) n += i.severity == "error";
+            summary_.push_back({st.name + ": the table fails the design check (" + std::to_string(n) +
+                                    " errors); analysed anyway (allow_design_errors)",
+                                "fail"});
         }
     }
 
@@ -676,8 +859,11 @@ private:
             } catch (const std::invalid_argument& e) {
                 st.y.fail(e.what());
             }
-            if (!d.defining_relation.empty())
+            if (!d.defining_relation.empty()) {
                 md_ << "Fractional factorial, resolution " << d.resolution << ", defining relation " << d.defining_relation << ".\n\n";
+                html_.paragraph("Fractional factorial, resolution " + std::to_string(d.resolution) + ", defining relation " +
+                                d.defining_relation + ".");
+            }
         }
         design_or_table(st, S, d);
         DesignCheck c = check_two_level(S.coded, S.labels, names(S));
@@ -693,8 +879,11 @@ private:
         std::ostringstream csv;
         csv << "rank,factor,low_actual,high_actual,effect,coefficient,se_effect,t,p,contribution_percent\n";
         io::Json ej = io::Json::array();
+        std::vector<std::vector<io::HtmlCell>> hrows;
         for (auto j : a.by_size) {
             const auto& e = a.effects[j];
+            hrows.push_back({std::to_string(e.rank), e.factor, fmt(S.box[j].low), fmt(S.box[j].high), fmt(e.effect),
+                             fmt(e.coefficient), fmt(e.se), fmt(e.t), p_cell(e.p), fmt(e.contribution_percent, 3)});
             md_ << "| " << e.rank << " | " << e.factor << " | " << fmt(S.box[j].low) << " | " << fmt(S.box[j].high) << " | "
                 << fmt(e.effect) << " | " << fmt(e.coefficient) << " | " << fmt(e.se) << " | " << fmt(e.t) << " | "
                 << fmt_p(e.p) << " | " << fmt(e.contribution_percent, 3) << " |\n";
@@ -717,6 +906,18 @@ private:
         md_ << "\nRanking by |effect|: " << order << ".\n\n![Pareto chart](" << st_rel(st, "pareto.svg") << ")\n\n";
         log_ << "ranking by |effect|: " << order << "\n";
         design_table_md(S);
+        html_.heading("Main effects", 3);
+        html_.table({"rank", "factor", "low", "high", "effect", "coefficient", "se(effect)", "t", "p", "contribution %"}, hrows,
+                    "Main effects (coded -1/+1; error from " + fmt(a.df_error) + " df" +
+                        (st.type == "pb" ? ", the unused Plackett-Burman columns" : "") + "; t crit " + fmt(a.t_crit) +
+                        "; p < 0.05 marked)");
+        html_.paragraph("Ranking by |effect|: " + order + ".");
+        html_.figure(st_rel(st, "pareto.svg"), "Pareto chart of the effects");
+        html_.heading("Design", 3);
+        design_table_html(S, "Design in coded and actual units, with the response and e = |F_exp - F_sim| / F_exp", nullptr,
+                          static_cast<std::size_t>(-1), &c);
+        stage_files(st, {"design.csv", "effects.csv", "analysis.json"});
+        summary_.push_back({st.name + ": ranking by |effect| " + order, ""});
         io::write_file_atomic(dir / "effects.csv", csv.str());
         io::Json j = io::Json::object();
         j["stage"] = st.name;
@@ -781,6 +982,11 @@ private:
                                          (ascent ? " is below" : " is above") + " the target"
                                    : "given") << ".\n\n";
             log_ << S.path->description() << "\n";
+            html_.paragraph("Path: " + S.path->description() + ". Direction " +
+                            (dirn == "auto" ? std::string("chosen automatically: the screening mean ") + fmt(centre) +
+                                                  (ascent ? " is below" : " is above") + " the target"
+                                            : "given") +
+                            (clamp ? "; the path stops at the bounds of the screening box." : "."));
         }
         if (st.y.has("table")) {
             load_table(st, S);
@@ -800,6 +1006,17 @@ private:
             << ". A following response-surface stage with `box_from: " << st.name
             << "` is centred there, with the neighbouring path points as -1 and +1.\n\n"
             << "![path](" << st_rel(st, "path.svg") << ")\n\n";
+        design_table_html(S, "Runs along the path in coded (screening box) and actual units; the smallest error is marked",
+                          nullptr, S.best);
+        html_.paragraph("Smallest error: run " + std::to_string(S.labels[S.best]) + ", e = " + fmt(100 * e[S.best], 3) +
+                            " %. A following response-surface stage with box_from: " + st.name +
+                            " is centred there, with the neighbouring path points as -1 and +1.",
+                        "ok");
+        html_.figure(st_rel(st, "path.svg"), "Relative error along the path");
+        stage_files(st, {"path.csv", "analysis.json"});
+        summary_.push_back({st.name + ": smallest error at run " + std::to_string(S.labels[S.best]) + ", e = " +
+                                fmt(100 * e[S.best], 3) + " %",
+                            ""});
         log_ << "best path point: run " << S.labels[S.best] << " (e = " << fmt(100 * e[S.best], 3) << " %)\n";
         plot::Figure f;
         f.title = "Path: " + st.name;
@@ -870,8 +1087,11 @@ private:
         std::ostringstream csv;
         csv << "term,coefficient_coded,se,t,p,ci_low,ci_high,vif,coefficient_actual\n";
         io::Json cj = io::Json::array();
+        std::vector<std::vector<io::HtmlCell>> crows, arows;
         for (std::size_t t = 0; t < m.coef.size(); ++t) {
             const auto& q = m.coef[t];
+            crows.push_back({q.term, fmt(q.estimate), fmt(q.se), fmt(q.t), p_cell(q.p),
+                             "[" + fmt(q.ci_low) + ", " + fmt(q.ci_high) + "]", fmt(q.vif, 3), fmt(act[t], 6)});
             md_ << "| " << q.term << " | " << fmt(q.estimate) << " | " << fmt(q.se) << " | " << fmt(q.t) << " | " << fmt_p(q.p)
                 << " | [" << fmt(q.ci_low) << ", " << fmt(q.ci_high) << "] | " << fmt(q.vif, 3) << " | " << fmt(act[t], 6) << " |\n";
             csv << q.term << "," << fmt(q.estimate, 12) << "," << fmt(q.se, 12) << "," << fmt(q.t, 12) << "," << fmt(q.p, 12)
@@ -893,6 +1113,7 @@ private:
         acsv << "source,ss,df,ms,f,p\n";
         io::Json aj = io::Json::array();
         for (const auto& r : m.anova) {
+            arows.push_back({r.source, fmt(r.ss), fmt(r.df), fmt(r.ms), fmt(r.f), p_cell(r.p)});
             md_ << "| " << r.source << " | " << fmt(r.ss) << " | " << r.df << " | " << fmt(r.ms) << " | " << fmt(r.f) << " | "
                 << fmt_p(r.p) << " |\n";
             acsv << r.source << "," << fmt(r.ss, 12) << "," << r.df << "," << fmt(r.ms, 12) << "," << fmt(r.f, 12) << ","
@@ -927,6 +1148,7 @@ private:
                 md_ << "![" << f << "](" << st_rel(st, f) << ")\n";
             }
         md_ << "\n";
+        surface_html(st, S, c, crows, arows, any_log);
         io::Json j = io::Json::object();
         j["stage"] = st.name;
         j["type"] = st.type;
@@ -945,6 +1167,54 @@ private:
         fs_["cv_percent"] = num_or_null(m.cv_percent);
         j["fit"] = fs_;
         io::write_json(dir / "analysis.json", j);
+    }
+
+    void surface_html(const Stage& st, const State& S, const DesignCheck& c, const std::vector<std::vector<io::HtmlCell>>& crows,
+                      const std::vector<std::vector<io::HtmlCell>>& arows, bool any_log)
+    {
+        const ModelFit& m = *S.fit;
+        html_.heading("Full quadratic model", 3);
+        html_.table({"term", "coefficient (coded)", "se", "t", "p", "95% CI", "VIF", "coefficient (actual)"}, crows,
+                    std::string("Coefficients in coded and actual units") +
+                        (any_log ? " (log-coded factors in log10)" : "") + "; p < 0.05 marked");
+        html_.table({"source", "SS", "df", "MS", "F", "p"}, arows, "ANOVA (partial sums of squares)");
+        auto stat = [](const std::string& n, double v, const std::string& css = "") {
+            return std::vector<io::HtmlCell>{n, io::HtmlCell(fmt(v), css)};
+        };
+        const bool lof = m.df_pure_error > 0 && m.ss_pure_error > 0;
+        std::vector<std::vector<io::HtmlCell>> stats{
+            stat("Std. dev.", m.std_dev), stat("Mean", m.mean), stat("C.V. %", m.cv_percent), stat("R²", m.r2),
+            stat("Adjusted R²", m.adj_r2),
+            // Design-Expert's rules of thumb: predicted R² within 0.2 of the
+            // adjusted one, adequate precision above 4.
+            stat("Predicted R²", m.pred_r2, std::isfinite(m.pred_r2) && std::abs(m.adj_r2 - m.pred_r2) > 0.2 ? "note" : ""),
+            stat("PRESS", m.press),
+            stat("Adequate precision", m.adeq_precision, std::isfinite(m.adeq_precision) && m.adeq_precision < 4 ? "fail" : "ok")};
+        html_.table({"statistic", "value"}, stats, "Fit statistics (predicted R² more than 0.2 from adjusted R², or adequate "
+                                                "precision below 4, are marked)");
+        if (m.df_pure_error > 0 && m.ss_pure_error == 0)
+            html_.paragraph("The replicated runs are identical (a deterministic model), so the pure error is 0 and the "
+                            "lack-of-fit F is undefined.",
+                            "note");
+        else if (!lof)
+            html_.paragraph("No replicated runs: lack of fit cannot be tested against pure error.", "note");
+        html_.figures({st_rel(st, "residuals.svg"), st_rel(st, "predicted_vs_actual.svg")},
+                      {"Residuals", "Predicted against actual"});
+        std::vector<std::string> cf, cc;
+        for (std::size_t i = 0; i < S.box.size(); ++i)
+            for (std::size_t j = i + 1; j < S.box.size(); ++j) {
+                cf.push_back(st_rel(st, "contour_" + S.box[i].name + "_" + S.box[j].name + ".svg"));
+                cc.push_back("Contours of the model over " + S.box[i].name + " and " + S.box[j].name +
+                             " (the others at their centre)");
+            }
+        if (!cf.empty()) html_.figures(cf, cc);
+        html_.heading("Design", 3);
+        design_table_html(S, "Design in coded and actual units, with the response, the model's prediction and e", &m.fitted,
+                          static_cast<std::size_t>(-1), &c);
+        stage_files(st, {"design.csv", "coefficients.csv", "anova.csv", "analysis.json"});
+        summary_.push_back({st.name + ": R² " + fmt(m.r2) + ", adjusted R² " + fmt(m.adj_r2) + ", predicted R² " +
+                                fmt(m.pred_r2) + ", adequate precision " + fmt(m.adeq_precision),
+                            c.ok() ? "" : "fail"});
     }
 
     // ---- optimise / verify ---------------------------------------------------------------
@@ -971,6 +1241,24 @@ private:
             << ".\n\n";
         log_ << "optimum: predicted " << fmt(o.prediction.mean) << " [" << fmt(o.prediction.pi_low) << ", "
              << fmt(o.prediction.pi_high) << "]\n";
+        {
+            std::vector<std::vector<io::HtmlCell>> rows;
+            for (std::size_t k = 0; k < S.box.size(); ++k)
+                rows.push_back({S.box[k].name, fmt(o.coded[k]), fmt(S.opt_actual[k]), S.box[k].unit});
+            html_.paragraph("The model of stage " + st.y.child("from").str() + " is searched inside its coded box for the "
+                            "setting that hits the target " + fmt(s_.target) + " (ties broken by the narrowest "
+                            "prediction interval).");
+            html_.table({"factor", "coded", "actual", "unit"}, rows, "Optimum in coded and actual units");
+            const double pe = relative_error(o.prediction.mean, s_.target);
+            html_.table({"predicted " + s_.response.name, "95% PI low", "95% PI high", "target", "predicted e (%)", "desirability"},
+                        {{io::HtmlCell(fmt(o.prediction.mean), "ok"), fmt(o.prediction.pi_low), fmt(o.prediction.pi_high),
+                          fmt(s_.target), fmt(100 * pe, 3), fmt(o.desirability, 3)}},
+                        "Prediction at the optimum, with its 95 % prediction interval");
+            stage_files(st, {"analysis.json"});
+            summary_.push_back({st.name + ": predicted " + fmt(o.prediction.mean) + ", 95 % PI [" + fmt(o.prediction.pi_low) +
+                                    ", " + fmt(o.prediction.pi_high) + "]",
+                                ""});
+        }
         j["stage"] = st.name;
         j["type"] = "optimise";
         j["coded"] = xc;
@@ -1002,6 +1290,33 @@ private:
                                   : std::string()) << ".\n\n";
         log_ << "verification: " << fmt(y) << " (e = " << fmt(100 * e, 3) << " %), " << (inside ? "inside" : "outside")
              << " the prediction interval\n";
+        {
+            std::vector<std::vector<io::HtmlCell>> rows;
+            for (std::size_t k = 0; k < S.box.size(); ++k)
+                rows.push_back({S.box[k].name, fmt(P.opt->coded[k]), fmt(P.opt_actual[k]), S.box[k].unit});
+            html_.paragraph("One simulation at the optimum of stage " + st.y.child("from").str() + ".");
+            html_.table({"factor", "coded", "actual", "unit"}, rows, "Setting of the verification run");
+            const bool in_unc = std::abs(y - s_.target) <= s_.target_unc;
+            std::vector<std::string> h{"simulated " + s_.response.name, "target", "e (%)", "predicted", "95% PI",
+                                       "inside the PI"};
+            std::vector<io::HtmlCell> r{io::HtmlCell(fmt(y), inside ? "ok" : "fail"), fmt(s_.target), fmt(100 * e, 3),
+                                        fmt(pr.mean), "[" + fmt(pr.pi_low) + ", " + fmt(pr.pi_high) + "]",
+                                        io::HtmlCell(inside ? "yes" : "NO", inside ? "ok" : "fail")};
+            if (s_.target_unc > 0) {
+                h.push_back("within the target uncertainty " + fmt(s_.target_unc));
+                r.emplace_back(in_unc ? "yes" : "NO", in_unc ? "ok" : "fail");
+            }
+            html_.table(h, {r}, "Verification run against the target and the model's prediction");
+            std::error_code ec;
+            const fs::path rel = fs::relative(dirs[0], s_.out, ec);
+            const std::string rd = ec || rel.empty() ? dirs[0].string() : rel.string();
+            html_.link(rd + "/summary.json", "Run summary: " + rd + "/summary.json");
+            html_.link(rd + "/log.txt", "Run log: " + rd + "/log.txt");
+            stage_files(st, {"analysis.json"});
+            summary_.push_back({st.name + ": simulated " + fmt(y) + ", e = " + fmt(100 * e, 3) + " %, " +
+                                    (inside ? "inside" : "OUTSIDE") + " the prediction interval",
+                                inside ? "ok" : "fail"});
+        }
         io::Json j = io::Json::object();
         j["stage"] = st.name;
         j["type"] = "verify";
@@ -1017,6 +1332,9 @@ private:
     CalibrateOptions opt_;
     std::ostream& log_;
     std::ostringstream md_;
+    io::HtmlReport html_;
+    std::vector<std::pair<std::string, std::string>> summary_;  // one line per stage, and its css class
+    std::optional<std::string> program_salt_;
     std::map<std::string, State> states_;
     std::vector<fs::path> dirs_;
 };

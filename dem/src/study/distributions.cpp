@@ -121,6 +121,43 @@ double f_quantile(double p, double d1, double d2)
     return bisect([&](double f) { return f_cdf(f, d1, d2); }, p, 0.0, 2.0);
 }
 
+double chi2_upper_p(double x, double dof)
+{
+    if (!(dof > 0)) throw std::invalid_argument("chi-square distribution: degrees of freedom must be > 0");
+    if (std::isnan(x)) return x;
+    if (x <= 0) return 1;
+    if (std::isinf(x)) return 0;
+    const double a = 0.5 * dof, z = 0.5 * x;
+    const double lg = std::lgamma(a);
+    if (z < a + 1) {
+        // P(a, z) by its series; Q = 1 - P.
+        double ap = a, sum = 1.0 / a, del = sum;
+        for (int n = 0; n < 10000; ++n) {
+            ap += 1;
+            del *= z / ap;
+            sum += del;
+            if (std::abs(del) < std::abs(sum) * 1e-16) break;
+        }
+        return 1 - sum * std::exp(-z + a * std::log(z) - lg);
+    }
+    // Q(a, z) by its continued fraction (modified Lentz).
+    const double tiny = 1e-300;
+    double b = z + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
+    for (int i = 1; i < 10000; ++i) {
+        const double an = -i * (i - a);
+        b += 2;
+        d = an * d + b;
+        if (std::abs(d) < tiny) d = tiny;
+        c = b + an / c;
+        if (std::abs(c) < tiny) c = tiny;
+        d = 1 / d;
+        const double del = d * c;
+        h *= del;
+        if (std::abs(del - 1) < 1e-16) break;
+    }
+    return std::exp(-z + a * std::log(z) - lg) * h;
+}
+
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 double normal_quantile(double p)

@@ -51,7 +51,7 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
         const std::size_t cmax = has_max ? column(tb.child("maximum")) : 0;
         const std::size_t cc = has_c ? column(tb.child("count")) : 0;
         if (has_min != has_max) tb.fail("give both minimum and maximum, or neither");
-        std::vector<std::pair<std::string, std::size_t>> conds;
+        std::vector<std::pair<std::string, std::size_t>> conds, labels;
         if (tb.has("conditions")) {
             const io::YamlNode cs = tb.child("conditions");
             if (!cs.is_map()) cs.fail("expected {name: {column, unit}}");
@@ -59,8 +59,8 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
                 const std::string name = kv.first.as<std::string>();
                 const io::YamlNode c = cs.child(name);
                 c.keys({"column", "unit"});
-                c.required("unit").str();
-                conds.push_back({name, column(c.required("column"))});
+                const bool text = c.required("unit").str() == "text";
+                (text ? labels : conds).push_back({name, column(c.required("column"))});
             }
         }
         for (std::size_t r = 1; r < rows.size(); ++r) {
@@ -96,6 +96,10 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             if (unit == "1" && observable.find("rate") != std::string::npos && !(m.value >= 0 && m.value <= 1))
                 throw InputError(here + ": a rate must lie in [0, 1]");
             for (const auto& [name, c] : conds) m.conditions[name] = num(c);
+            for (const auto& [name, c] : labels) {
+                if (rows[r].at(c).empty()) throw InputError(here + ": column '" + rows[0][c] + "' is empty");
+                m.labels[name] = rows[r].at(c);
+            }
             set.records.push_back(m);
         }
     }

@@ -4,15 +4,18 @@
 #include "dem/io/errors.hpp"
 #include "dem/study/hash.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <deque>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -70,6 +73,103 @@ std::string job_key(const Job& job)
     }
     h.field(job.salt);
     return h.hex().substr(0, 16);
+}
+
+std::string files_fingerprint(const std::vector<fs::path>& files)
+{
+    Sha256 h;
+    h.field("clamdem-files-v1");
+    for (const auto& f : files) {
+        std::ifstream in(f, std::ios::binary);
+        if (!in) throw std::invalid_argument("fingerprint: '" + f.string() + "' cannot be read");
+        h.field(f.string());
+        std::string buf(1 << 16, '\0');
+        std::uint64_t n = 0;
+        Sha256 c;  // the content, streamed: executables are MBs
+        while (in.read(&buf[0], static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
+            c.update(std::string_view(buf.data(), static_cast<std::size_t>(in.gcount())));
+            n += static_cast<std::uint64_t>(in.gcount());
+        }
+        h.field(std::to_string(n));
+        h.field(c.hex());
+    }
+    return h.hex();
+}
+
+fs::path resolve_program(const std::string& program)
+{
+    if (program.empty()) return {};
+    if (program.find('/') != std::string::npos) return fs::absolute(program);
+    const char* path = std::getenv("PATH");
+    std::string dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+    std::size_t a = 0;
+    while (a <= dirs.size()) {
+        std::size_t b = dirs.find(':', a);
+        if (b == std::string::npos) b = dirs.size();
+        const fs::path cand = fs::path(b > a ? dirs.substr(a, b - a) : ".") / program;
+        std::error_code ec;
+        if (fs::is_regular_file(cand, ec) && ::access(cand.c_str(), X_OK) == 0) return fs::absolute(cand);
+        a = b + 1;
+    }
+    return {};
+}
+
+std::vector<fs::path> clamdem_libraries(const fs::path& exe)
+{
+    std::vector<fs::path> libs;
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec && fs::equivalent(self, exe, ec) && !ec) {
+        std::ifstream maps("/proc/self/maps");
+        std::string line;
+        while (std::getline(maps, line)) {
+            const std::size_t p = line.find('/');
+            if (p == std::string::npos) continue;
+            std::string f = line.substr(p);
+            // A library replaced on disk since it was loaded: hash the file there now.
+            const std::string deleted = " (deleted)";
+            if (f.size() > deleted.size() && f.compare(f.size() - deleted.size(), deleted.size(), deleted) == 0)
+                f.resize(f.size() - deleted.size());
+            if (fs::path(f).filename().string().rfind("libclamdem", 0) == 0) libs.push_back(f);
+        }
+    }
+    const fs::path lib = exe.parent_path() / ".." / "lib";
+    if (fs::is_directory(lib, ec))
+        for (const auto& e : fs::directory_iterator(lib, ec)) {
+            const std::string n = e.path().filename().string();
+            if (n.rfind("libclamdem", 0) == 0 && n.find(".so") != std::string::npos && e.is_regular_file(ec)) libs.push_back(e.path());
+        }
+    for (auto& l : libs) l = fs::weakly_canonical(l, ec);
+    std::sort(libs.begin(), libs.end());
+    libs.erase(std::unique(libs.begin(), libs.end()), libs.end());
+    libs.erase(std::remove_if(libs.begin(), libs.end(), [](const fs::path& l) {
+                   std::error_code e;
+                   return !fs::is_regular_file(l, e);
+               }),
+               libs.end());
+    return libs;
+}
+
+std::string program_fingerprint(const std::string& program)
+{
+    const fs::path exe = resolve_program(program);
+    std::error_code ec;
+    if (exe.empty() || !fs::is_regular_file(exe, ec)) return "program " + program + " (not found)";
+    std::vector<fs::path> files{exe};
+    for (const auto& l : clamdem_libraries(exe)) files.push_back(l);
+    // Memoised by what would change on a rebuild, so that a study hashes its
+    // executable once and not once per job.
+    std::string memo_key;
+    for (const auto& f : files) {
+        const auto t = fs::last_write_time(f, ec).time_since_epoch().count();
+        memo_key += f.string() + '\n' + std::to_string(fs::file_size(f, ec)) + '\n' + std::to_string(t) + '\n';
+    }
+    static std::mutex m;
+    static std::map<std::string, std::string> memo;
+    std::lock_guard<std::mutex> lock(m);
+    auto it = memo.find(memo_key);
+    if (it == memo.end()) it = memo.emplace(memo_key, files_fingerprint(files)).first;
+    return "program " + exe.string() + " " + it->second;
 }
 
 std::vector<std::string> expand_command(const std::vector<std::string>& command, const fs::path& input,

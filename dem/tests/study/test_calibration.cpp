@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <sstream>
 #include <yaml-cpp/yaml.h>
 
@@ -17,6 +19,16 @@ using namespace dem::study;
 using dem::study::test::slurp;
 using dem::study::test::spit;
 using dem::study::test::TempDir;
+
+namespace {
+// The report's number format (%.4g unless told).
+std::string fmt4(double v, int sig = 4)
+{
+    char b[48];
+    std::snprintf(b, sizeof b, "%.*g", sig, v);
+    return b;
+}
+}  // namespace
 
 TEST_CASE("Input template: values set at key paths, clear errors", "[study][calibrate]")
 {
@@ -71,6 +83,11 @@ TEST_CASE("calibrate: the paper's tables, analysed and flagged", "[study][calibr
     CHECK_THROWS_WITH(run_calibration(tmp / "printed.yaml", {}, log),
                       Catch::Contains("stage 'surface': the table is not a valid design") &&
                           Catch::Contains("runs 3 and 16 are all (0,-1,0,-1)") && Catch::Contains("corrections"));
+    // The reports are still written, with the findings that stopped the study.
+    const std::string stopped = slurp(tmp / "out/report.html");
+    CHECK_THAT(stopped, Catch::Contains("<td class=\"fail\">duplicated run: runs 3 and 16 are all (0,-1,0,-1)") &&
+                            Catch::Contains("<p class=\"fail\">The study stopped here: stage &#39;surface&#39;"));
+    CHECK_THAT(slurp(tmp / "out/report.md"), Catch::Contains("The study stopped here"));
     // With the corrections.
     spit(tmp / "fixed.yaml", head + stages +
                                  "    corrections:\n      - {run: 16, coded: [0, -1, 0, 1]}\n      - {run: 19, coded: [0, 0, 0, 0]}\n"
@@ -151,6 +168,14 @@ TEST_CASE("calibrate: a runnable chain PB -> steepest -> BBD -> optimum -> verif
     const auto v = dem::io::read_json(tmp / "out/check/analysis.json");
     CHECK(v.at("relative_error").as_double() < 0.01);
     CHECK(v.at("inside_prediction_interval").as_bool());
+    {
+        // The HTML report's verification section: the simulated value, its error, inside the PI.
+        const std::string html = slurp(tmp / "out/report.html");
+        CHECK_THAT(html, Catch::Contains("<h2>Stage check (verification run)</h2>") &&
+                             Catch::Contains("<td class=\"ok\">" + fmt4(v.at("simulated").as_double()) + "</td>") &&
+                             Catch::Contains("<td>" + fmt4(100 * v.at("relative_error").as_double(), 3) + "</td>") &&
+                             Catch::Contains("inside the PI</th>") && Catch::Contains("<img src=\"surface/contour_A_B.svg\""));
+    }
     const std::string runs1 = slurp(tmp / "count.txt");
     // 11 + 7 + 13 unique BBD points (3 centre replicates run once) + 1, less points that coincide.
     const auto n1 = std::count(runs1.begin(), runs1.end(), '\n');
@@ -169,4 +194,122 @@ TEST_CASE("calibrate: a runnable chain PB -> steepest -> BBD -> optimum -> verif
     spit(tmp / "study2.yaml", s.substr(0, s.find("stages:")) + "stages:\n  - {name: screening, type: factorial, factors: [A, B, D]}\n");
     CHECK_THROWS_WITH(run_calibration(tmp / "study2.yaml", {}, log2),
                       Catch::Contains("runs failed") && Catch::Contains("exit code 4") && Catch::Contains("model exploded"));
+}
+
+TEST_CASE("calibrate: report.html of the paper-tables study", "[study][calibrate][report]")
+{
+    namespace fs = std::filesystem;
+    // The tutorial's study as it is, on its tables (tutorials/clamdem/calibration).
+    TempDir tmp("report");
+    const fs::path tut = fs::path(CLAMDEM_REFERENCE_DIR).parent_path();
+    spit(tmp / "paper_tables.yaml", slurp(tut / "paper_tables.yaml"));
+    for (const char* t : {"table4_plackett_burman.csv", "table5_steepest_ascent.csv", "table6_box_behnken_as_printed.csv"})
+        spit(tmp / "tables" / t, slurp(tut / "tables" / t));
+    std::ostringstream log;
+    REQUIRE(run_calibration(tmp / "paper_tables.yaml", {}, log) == 0);
+    const fs::path out = tmp / "results/paper_tables";
+    REQUIRE(fs::exists(out / "report.html"));
+    const std::string html = slurp(out / "report.html");
+    INFO(log.str());
+
+    // A section per stage.
+    for (const char* h : {"<h1>Calibration report: Xu et al. 2025, Tables 4-6</h1>", "<h2>Factors</h2>",
+                          "<h2>Stage screening (Plackett-Burman screening)</h2>",
+                          "<h2>Stage path (path of steepest ascent/descent)</h2>",
+                          "<h2>Stage surface_as_printed (Box-Behnken response surface)</h2>",
+                          "<h2>Stage surface (Box-Behnken response surface)</h2>", "<h2>Stage optimum (optimiser)</h2>",
+                          "<h2>Summary</h2>"})
+        CHECK_THAT(html, Catch::Contains(h));
+
+    // Screening: the paper's ranking, the effects table with the numbers of analysis.json.
+    CHECK_THAT(html, Catch::Contains("<p>Ranking by |effect|: X7, X3, X1, X6, X8, X5, X2, X4.</p>"));
+    const auto pb = dem::io::read_json(out / "screening/analysis.json");
+    const auto& e0 = pb.at("effects").at(0);
+    CHECK_THAT(html, Catch::Contains("<tr><td>1</td><td>X7</td><td>1e+06</td><td>9e+07</td><td>" +
+                                     fmt4(e0.at("effect").as_double()) + "</td><td>" + fmt4(e0.at("coefficient").as_double())));
+    char p7[32];  // X7 is the only effect with p < 0.05 (README): marked
+    std::snprintf(p7, sizeof p7, "%.4f", e0.at("p").as_double());
+    CHECK(e0.at("p").as_double() < 0.05);
+    CHECK_THAT(html, Catch::Contains(std::string("<td class=\"ok\">") + p7 + "</td><td>" +
+                                     fmt4(e0.at("contribution_percent").as_double(), 3) + "</td></tr>"));
+    // The design table in coded and actual units.
+    CHECK_THAT(html, Catch::Contains("<th>X1 coded</th>") && Catch::Contains("<th>X7 actual (Pa)</th>"));
+
+    // Path: the best run marked.
+    CHECK_THAT(html, Catch::Contains("<td class=\"ok\">2</td>") && Catch::Contains("Smallest error: run 2"));
+
+    // Table 6 as printed: the design check's findings marked as failures.
+    CHECK_THAT(html, Catch::Contains("<td class=\"fail\">duplicated run: runs 3 and 16 are all (0,-1,0,-1)") &&
+                         Catch::Contains("(0,-1,0,+1)") && Catch::Contains("analysed anyway"));
+    CHECK_THAT(html, Catch::Contains("<tr><td class=\"fail\">16</td><td>0</td><td>-1</td><td>0</td><td>-1</td>"));
+    // The corrected table: the corrections, a clean check, the paper's coefficients.
+    CHECK_THAT(html, Catch::Contains("<tr><td>16</td><td class=\"fail\">(0,-1,0,-1)</td><td class=\"ok\">(0,-1,0,+1)</td>"));
+    CHECK_THAT(html, Catch::Contains("Design check: no problems found"));
+    const auto bbd = dem::io::read_json(out / "surface/analysis.json");
+    for (std::size_t t : {3u, 9u}) {
+        const auto& c = bbd.at("coefficients").at(t);
+        CHECK_THAT(html, Catch::Contains("<tr><td>" + c.at("term").as_string() + "</td><td>" + fmt4(c.at("coded").as_double()) +
+                                         "</td>"));
+    }
+    CHECK(bbd.at("coefficients").at(3).at("coded").as_double() == Approx(0.31).margin(0.005));
+    CHECK_THAT(html, Catch::Contains("<caption>ANOVA (partial sums of squares)</caption>") &&
+                         Catch::Contains("<tr><td>Cor Total</td>") && Catch::Contains("<tr><td>Lack of Fit</td>"));
+    CHECK_THAT(html, Catch::Contains("<tr><td>R²</td><td>" + fmt4(bbd.at("fit").at("r2").as_double()) + "</td></tr>"));
+    CHECK_THAT(html, Catch::Contains("<td>Adequate precision</td>"));
+
+    // The plots the stages write, embedded by relative path, and present.
+    for (const char* f : {"screening/pareto.svg", "path/path.svg", "surface/residuals.svg", "surface/predicted_vs_actual.svg",
+                          "surface/contour_X1_X3.svg", "surface/contour_X6_X7.svg"}) {
+        CHECK_THAT(html, Catch::Contains(std::string("<img src=\"") + f + "\""));
+        CHECK(fs::exists(out / f));
+    }
+
+    // The optimum with its prediction interval.
+    const auto opt = dem::io::read_json(out / "optimum/analysis.json");
+    CHECK_THAT(html, Catch::Contains("<td class=\"ok\">" + fmt4(opt.at("predicted").as_double()) + "</td><td>" +
+                                     fmt4(opt.at("pi95_low").as_double()) + "</td><td>" + fmt4(opt.at("pi95_high").as_double()) +
+                                     "</td>"));
+    CHECK_THAT(html, Catch::Contains("<tr><td>X7</td><td>" + fmt4(opt.at("coded").at("X7").as_double()) + "</td><td>" +
+                                     fmt4(opt.at("actual").at("X7").as_double()) + "</td><td>Pa</td></tr>"));
+    CHECK_THAT(log.str(), Catch::Contains("report.html"));
+}
+
+TEST_CASE("calibrate: a rebuilt model or program reruns the cached runs", "[study][calibrate][cache_key]")
+{
+    namespace fs = std::filesystem;
+    TempDir tmp("rebuilt");
+    // A clam-model folder, and a drop-like base that names it relative to the
+    // run folder out/cache/<key>/ (as tutorials/clamdem/calibration/drop_base.yaml).
+    spit(tmp / "mdl/model.yaml", "particles: particles.csv\n");
+    spit(tmp / "mdl/particles.csv", "id,x\n1,0\n");
+    spit(tmp / "base.yaml", "model: ../../../mdl\na: 0\nb: 0\n");
+    spit(tmp / "model.sh", "#!/bin/sh\necho run >> " + (tmp / "count.txt").string() +
+                               "\nawk '{gsub(\":\",\"\",$1); v[$1]=$2} END {printf \"{\\\"f\\\": %g}\\n\", 1+v[\"a\"]+2*v[\"b\"]+0.5*v[\"a\"]*v[\"b\"]}'"
+                               " \"$1\" > summary.json\n");
+    fs::permissions(tmp / "model.sh", fs::perms::owner_all);
+    spit(tmp / "study.yaml", "target: {value: 2}\noutput: out\n"
+                             "factors:\n  - {name: A, key: a, low: 0, high: 1}\n  - {name: B, key: b, low: 0, high: 1}\n"
+                             "response: {name: F, base: base.yaml, command: [./model.sh, '{input}'], observable: f}\n"
+                             "stages:\n  - {name: s, type: factorial}\n");
+    auto runs = [&] {
+        const std::string c = slurp(tmp / "count.txt");
+        return std::count(c.begin(), c.end(), '\n');
+    };
+    std::ostringstream log;
+    REQUIRE(run_calibration(tmp / "study.yaml", {0, true}, log) == 0);
+    CHECK(runs() == 4);
+    REQUIRE(run_calibration(tmp / "study.yaml", {0, true}, log) == 0);
+    CHECK(runs() == 4);  // all cached
+    spit(tmp / "mdl/particles.csv", "id,x\n1,1\n");  // the model rebuilt
+    REQUIRE(run_calibration(tmp / "study.yaml", {0, true}, log) == 0);
+    CHECK(runs() == 8);
+    spit(tmp / "mdl/model.yaml", "particles: particles.csv # rebuilt\n");
+    REQUIRE(run_calibration(tmp / "study.yaml", {0, true}, log) == 0);
+    CHECK(runs() == 12);
+    // The program rebuilt at the same path (its content is in every key).
+    spit(tmp / "model.sh", slurp(tmp / "model.sh") + "# rebuilt\n");
+    REQUIRE(run_calibration(tmp / "study.yaml", {0, true}, log) == 0);
+    CHECK(runs() == 16);
+    REQUIRE(run_calibration(tmp / "study.yaml", {0, true}, log) == 0);
+    CHECK(runs() == 16);
 }

@@ -185,3 +185,71 @@ TEST_CASE("Runner: N at a time, timeouts, missing programs, thread setting", "[s
     CHECK(format_duration(41) == "41 s");
     CHECK(format_duration(185) == "3 min 05 s");
 }
+
+TEST_CASE("Runner: cache keys see the content of depends files and of the program", "[study][runner][cache_key]")
+{
+    namespace fs = std::filesystem;
+    TempDir tmp("key");
+    // A depends file (e.g. the model's particles.csv): its content, not only its path, enters the key.
+    spit(tmp / "particles.csv", "id,x\n1,0\n");
+    Job j = sh_job("a", "echo '{}' > summary.json\n");
+    const std::string k0 = job_key(j);
+    j.depends = {tmp / "particles.csv"};
+    const std::string k1 = job_key(j);
+    CHECK(k1 != k0);
+    spit(tmp / "particles.csv", "id,x\n1,1\n");  // same size, other content
+    const std::string k2 = job_key(j);
+    CHECK(k2 != k1);
+    spit(tmp / "particles.csv", "id,x\n1,0\n");
+    CHECK(job_key(j) == k1);
+    j.depends = {tmp / "missing.csv"};
+    CHECK_THROWS_WITH(job_key(j), Catch::Contains("missing.csv") && Catch::Contains("cannot be read"));
+
+    // files_fingerprint: content and path.
+    const std::string f1 = files_fingerprint({tmp / "particles.csv"});
+    CHECK(f1.size() == 64);
+    CHECK(files_fingerprint({tmp / "particles.csv"}) == f1);
+    spit(tmp / "particles.csv", "id,x\n1,2\n");
+    CHECK(files_fingerprint({tmp / "particles.csv"}) != f1);
+    spit(tmp / "copy.csv", "id,x\n1,0\n");
+    CHECK(files_fingerprint({tmp / "copy.csv"}) != f1);
+
+    // A program "rebuilt" at the same path, in the build layout bin/ + lib/libclamdem.so:
+    // the salt changes with the executable and with the library.
+    spit(tmp / "build/bin/clamdem", "#!/bin/sh\necho v1\n");
+    spit(tmp / "build/lib/libclamdem.so", "library v1");
+    fs::permissions(tmp / "build/bin/clamdem", fs::perms::owner_all);
+    const std::string exe = (tmp / "build/bin/clamdem").string();
+    const auto libs = clamdem_libraries(exe);
+    REQUIRE(libs.size() == 1);
+    CHECK(libs[0] == fs::canonical(tmp / "build/lib/libclamdem.so"));
+    const std::string s1 = program_fingerprint(exe);
+    CHECK_THAT(s1, Catch::StartsWith("program " + exe + " "));
+    CHECK(program_fingerprint(exe) == s1);  // memoised, and stable
+    spit(tmp / "build/bin/clamdem", "#!/bin/sh\necho version 2\n");
+    const std::string s2 = program_fingerprint(exe);
+    CHECK(s2 != s1);
+    spit(tmp / "build/lib/libclamdem.so", "library version 2");
+    const std::string s3 = program_fingerprint(exe);
+    CHECK(s3 != s2);
+    // The salt of a job makes the key differ.
+    j.depends.clear();
+    j.salt = s1;
+    const std::string ks1 = job_key(j);
+    j.salt = s3;
+    CHECK(job_key(j) != ks1);
+
+    // A program on PATH is found there; a missing one is named.
+    CHECK(resolve_program("sh").is_absolute());
+    CHECK(resolve_program("sh").filename() == "sh");
+    CHECK(resolve_program("no-such-program-clamdem-test").empty());
+    CHECK_THAT(program_fingerprint("no-such-program-clamdem-test"), Catch::Contains("(not found)"));
+    // This test program loads libclamdem (a shared library): it is found from /proc/self/maps.
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto mine = clamdem_libraries(self);
+        REQUIRE(!mine.empty());
+        CHECK_THAT(mine[0].filename().string(), Catch::StartsWith("libclamdem"));
+    }
+}

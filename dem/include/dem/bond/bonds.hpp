@@ -19,6 +19,12 @@ struct BondType {
     double shear_strength = 0;    ///< tau_c, Pa
     double radius_factor = 1.0;   ///< lambda: R_B = lambda min(r_i, r_j)
     double damping_ratio = 0.0;   ///< bond dashpot ratio zeta (0: off)
+    /// Weibull modulus m of the per-bond strength factor (0: off, else [1, 100]);
+    /// see strength_scatter.hpp.
+    double strength_weibull_modulus = 0.0;
+    /// C of the rate-dependent strength (0: off, [0, 10]); see rate_strength.hpp.
+    double rate_coefficient = 0.0;
+    double reference_rate = 1.0;  ///< 1/s, > 0; the strain rate where the rate effect starts
 };
 
 /// Why a bond broke.
@@ -49,6 +55,11 @@ struct BondStore {
     std::vector<Vec3> Mb;          ///< bending moment on b, N m
     std::vector<Vec3> n_prev;      ///< unit normal a->b of the last update
     std::vector<double> utilisation;  ///< max(sigma/sigma_c, tau/tau_c) of the last update
+    /// Weibull strength factor w per bond (strength_scatter.hpp), in bond
+    /// order; empty when no bond type has scatter. A function of the seed and
+    /// the two particle ids, so it is re-derived (Simulation::index_bonds)
+    /// rather than stored in checkpoints.
+    std::vector<double> strength_factor;
     // Per-step outputs.
     std::vector<Vec3> force_b, torque_a, torque_b;
 

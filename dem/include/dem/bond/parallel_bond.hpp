@@ -31,9 +31,16 @@
 /// step where u >= 1 and carries no load from that step on. With
 /// `tension: absolute` the normal term is |F_n|/A (the seed paper's Eq. 1 and
 /// EDEM's example code): compression then also counts towards failure.
+/// Strength modifiers (both off by default): the strengths in the check are
+///   sigma_c,k = w_k f_k sigma_c,   tau_c,k = w_k f_k tau_c,
+/// with w_k the bond's Weibull factor (strength_scatter.hpp) and
+/// f_k = 1 + C ln(max(1, |v_n| / (L rate_ref))) the rate factor
+/// (rate_strength.hpp), v_n and L of this step. u is stored against them.
 ///
 /// Parameters per bond type (bonds.hpp): S_n, S_t [N/m^3], sigma_c, tau_c
-/// [Pa], lambda [-] (default 1), damping_ratio [-] (default 0).
+/// [Pa], lambda [-] (default 1), damping_ratio [-] (default 0),
+/// strength_weibull_modulus [-] (default 0), rate_coefficient [-] (default 0),
+/// reference_rate [1/s] (default 1); bonds level: scatter_seed (default 1).
 /// History: F_n, F_s, M_t, M_b, previous normal; kept in checkpoints.
 /// Validity: small rotations per step; bonds carry load in compression too.
 /// Example YAML:
@@ -48,12 +55,14 @@
 #include "dem/bond/bonds.hpp"
 #include "dem/core/particles.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace dem {
 
 struct ParallelBondOptions {
     bool absolute_tension = false;  ///< the paper's |F_n| form
+    std::uint64_t scatter_seed = 1; ///< seed of the Weibull strength factors
 };
 
 /// Updates every intact bond by one step dt, writes its loads into

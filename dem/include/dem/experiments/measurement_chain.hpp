@@ -26,6 +26,10 @@
 /// delay are not cut off. Units: s, N, Hz.
 #include <vector>
 
+namespace dem::io {
+class YamlNode;
+}
+
 namespace dem::experiments {
 
 struct LoadCell {
@@ -66,5 +70,10 @@ std::vector<double> butterworth_lowpass(const std::vector<double>& x, double dt,
 
 /// Checks the parameters; the message names `where` and the key.
 void check_chain(const MeasurementChain& chain, const char* where);
+
+/// Reads the `measurement` section of a drop input (keys load_cell:
+/// {enabled, natural_frequency, damping_ratio}, gauge: {filter_order, cutoff,
+/// sample_rate, phase, averaging}); missing keys keep the defaults above.
+MeasurementChain read_chain(const io::YamlNode& measurement);
 
 }  // namespace dem::experiments

@@ -14,9 +14,11 @@
 ///                   rolling_friction [req]}]   # Table 2's "dynamic friction" is rolling friction
 ///   contact: {law: hertz_mindlin, damping: exact|edem, rolling: none|constant_directional_torque|epsd_type_c,
 ///             rolling_coeffs: {damping_ratio: 0.3}}
-///   bonds: {formation_time: 0 s, tension: signed|absolute,
+///   bonds: {formation_time: 0 s, tension: signed|absolute, scatter_seed: 1,
 ///           types: [{pair: [A, B], normal_stiffness N/m^3, shear_stiffness N/m^3,
-///                    normal_strength Pa, shear_strength Pa, radius_factor 1, damping_ratio 0}]}
+///                    normal_strength Pa, shear_strength Pa, radius_factor 1, damping_ratio 0,
+///                    strength_weibull_modulus: 0 (off; else [1, 100], strength_scatter.hpp),
+///                    rate_coefficient: 0 ([0, 10], rate_strength.hpp), reference_rate: 1 1/s}]}
 ///   particles:
 ///     contact_radius_factor: 1.1
 ///     file: particles.csv            # columns id,material,x,y,z,radius[,contact_radius][,vx,vy,vz][,region][,fixed][,body]

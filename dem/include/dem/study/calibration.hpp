@@ -21,6 +21,8 @@
 ///     command: [clamdem, drop, "{input}", --output, "{dir}"]
 ///     observable: peak_force.measured   # JSON path in the run's summary.json
 ///     parallel: 1, threads_per_job: 0, timeout: 0 (s), cache: cache (under output)
+///     depends: [FILE..]             # relative to the study file: files the runs read
+///                                   # (a script, a table), whose content enters the cache key
 ///   stages [req]: [{name [req], type [req]: pb|factorial|steepest|bbd|ccd|optimise|verify, ...}]
 ///     pb:        factors: [..] (default all), runs: 12|20|24
 ///     factorial: factors, generators: ["D=ABC", ..] (none: full)
@@ -37,6 +39,26 @@
 ///   default response.name). `corrections: [{run: N, coded: [..]}]` replaces
 ///   rows before the analysis; `allow_design_errors: true` analyses a table
 ///   that fails the design check (otherwise the check stops the study).
+///
+/// Cache keys (runner.hpp): besides the run input and the command, every run's
+/// key covers the content of the program (response.command[0], found on PATH
+/// if it has no '/') and of the libclamdem it loads (program_fingerprint,
+/// hashed once per study), the `depends` files, and, when the base input has
+/// a top-level `model: DIR` holding model.yaml (a clamdem drop input), that
+/// model's model.yaml and particles.csv. So a rebuilt clamdem or model reruns
+/// the runs instead of returning stale cached results.
+///
+/// Outputs, in `output`: per stage `<stage>/design.csv` (coded and actual
+/// units, response, e), `analysis.json`, the tables as CSV (effects,
+/// coefficients, anova, path) and the plots (pareto, path, residuals,
+/// predicted_vs_actual, contour_<A>_<B>.svg); `report.md`; and `report.html`,
+/// one self-contained page (io::HtmlReport) with a section per stage: the
+/// design table in coded and actual units, the effects / coefficient / ANOVA /
+/// fit-statistics tables, the design-check findings marked, the stage's SVG
+/// plots embedded by relative path, the optimum with its prediction interval
+/// and the verification run with its error, and a summary. Both reports are
+/// also written when a stage stops the study (e.g. a failed design check),
+/// with the reason.
 
 #include <filesystem>
 #include <ostream>
@@ -48,7 +70,8 @@ struct CalibrateOptions {
     bool quiet = false;        ///< no progress lines
 };
 
-/// Runs the study; writes CSV, JSON and SVG per stage and report.md. Returns
+/// Runs the study; writes CSV, JSON and SVG per stage, report.md and
+/// report.html. Returns
 /// the exit status (0 ok). InputError for a bad study file (file:line:key);
 /// std::runtime_error for a failed run (with its log) or a failed check.
 int run_calibration(const std::filesystem::path& study_file, const CalibrateOptions& options, std::ostream& log);

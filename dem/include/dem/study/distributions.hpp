@@ -31,6 +31,12 @@ double f_upper_p(double f, double d1, double d2);
 /// Quantile: f such that f_cdf(f, d1, d2) = p.
 double f_quantile(double p, double d1, double d2);
 
+/// Upper tail of chi-square with `dof` > 0 degrees of freedom,
+/// P(X >= x) = Q(dof/2, x/2), the regularised upper incomplete gamma function
+/// (series for x < a + 1, continued fraction otherwise; Numerical Recipes
+/// 3rd ed. Sec. 6.2). Checked: chi2(0.95; 10) = 18.307, chi2(0.99; 1) = 6.635.
+double chi2_upper_p(double x, double dof);
+
 /// Standard normal CDF and quantile.
 double normal_cdf(double z);
 double normal_quantile(double p);

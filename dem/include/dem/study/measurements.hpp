@@ -22,6 +22,8 @@
 ///       count: COLUMN               specimens showing the event (rates)
 ///       n_specimens: COLUMN         [req] specimens behind the value
 ///       conditions: {NAME: {column: COLUMN [req], unit: TEXT [req]}}
+///                                   unit `text`: a named condition (e.g.
+///                                   orientation: flat), kept in `labels`
 /// Every row of every table becomes one Measurement. A missing column, a
 /// non-number, n < 1, or a rate outside [0, 1] is an InputError naming the
 /// file, line and column.
@@ -35,6 +37,7 @@ namespace dem::study {
 struct Measurement {
     std::string experiment, observable, unit;
     std::map<std::string, double> conditions;  ///< SI values by name
+    std::map<std::string, std::string> labels; ///< text conditions (unit: text)
     double value = 0;
     double uncertainty = -1;                   ///< < 0: not given
     double minimum = -1, maximum = -1;         ///< NaN-free: -1 with has_range false

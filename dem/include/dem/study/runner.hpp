@@ -18,6 +18,17 @@
 /// (each field length-prefixed). The job name is not part of the key, so
 /// renaming a run does not rerun it; jobs of one batch with the same key run
 /// once and share the result (replicated points of a deterministic model).
+///
+/// What the key does not see by itself: the command tokens are text, so a
+/// program rebuilt at the same path (or a model rebuilt in the same folder)
+/// would return the old cached runs. Callers therefore
+///   - list the model's files (model.yaml, particles.csv) in `depends`, which
+///     are read per job (they are small);
+///   - put program_fingerprint(argv[0]) in `salt`: the content hash of the
+///     executable and of the libclamdem shared library it loads, computed
+///     once per process and file version (a few MB, not once per job).
+/// `clamdem drop-batch` and `clamdem calibrate` do both, so a rebuilt clamdem,
+/// libclamdem or model reruns the runs it affects.
 ///   job.json      name, key, resolved argv, written before the start
 ///   <input_file>  the input text
 ///   log.txt       stdout + stderr of the child
@@ -88,6 +99,29 @@ struct RunnerOptions {
 
 /// The cache key of a job (16 hex digits); see the file comment.
 std::string job_key(const Job& job);
+
+/// SHA-256 (64 hex digits) of the files' paths and contents, in the order
+/// given. Throws std::invalid_argument naming a file that cannot be read.
+std::string files_fingerprint(const std::vector<std::filesystem::path>& files);
+
+/// The file a command's argv[0] runs: itself if it has a '/', else the first
+/// executable match on PATH; empty if none is found.
+std::filesystem::path resolve_program(const std::string& program);
+
+/// The libclamdem shared libraries `exe` loads: the ones mapped into this
+/// process (/proc/self/maps) when `exe` is this process's executable, plus
+/// any `libclamdem*.so*` in `<exe dir>/../lib` (the build and install
+/// layout). Canonical paths, sorted, without duplicates; empty for a static
+/// build or a program that is not clamdem.
+std::vector<std::filesystem::path> clamdem_libraries(const std::filesystem::path& exe);
+
+/// A salt for Job::salt that changes when the program argv[0] or the
+/// libclamdem it loads is rebuilt: "program <path> <hash>", with the hash
+/// from files_fingerprint({exe} + clamdem_libraries(exe)). Memoised per
+/// process by path, size and modification time, so a study hashes its
+/// executable once. A program that is not found gives "program <name>
+/// (not found)" (the run itself then fails with a clear message).
+std::string program_fingerprint(const std::string& program);
 
 /// Runs the jobs (cached ones are not rerun) and returns one result per job,
 /// in the order given. Throws std::invalid_argument for a malformed job (empty

@@ -1,0 +1,258 @@
+// Comparison tables, plots and report sections (mvm_report.hpp).
+#include "mvm_report.hpp"
+
+#include "dem/core/types.hpp"
+#include "dem/effects/effect.hpp"
+#include "dem/io/atomic_file.hpp"
+#include "dem/io/svg_plot.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+namespace clamdem {
+
+namespace fs = std::filesystem;
+using namespace dem;
+
+std::string num(double v, int digits)
+{
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
+}
+
+std::pair<std::string, double> parse_effect_switch(const std::string& arg)
+{
+    const auto eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+        throw InputError("--with-effect '" + arg + "': expected NAME=STRENGTH, e.g. air_drag=1.0");
+    const std::string name = arg.substr(0, eq);
+    const effects::Effect& e = effects::find(name);
+    double s = 0;
+    try {
+        std::size_t used = 0;
+        s = std::stod(arg.substr(eq + 1), &used);
+        if (used != arg.size() - eq - 1) throw std::invalid_argument("x");
+    } catch (const std::exception&) {
+        throw InputError("--with-effect '" + arg + "': the strength is not a number");
+    }
+    effects::check_strength(e, s, "--with-effect");
+    return {name, s};
+}
+
+namespace {
+
+fs::path self_exe()
+{
+    std::error_code ec;
+    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec && !p.empty()) return p;
+    return "clamdem";
+}
+
+}  // namespace
+
+study::ComparisonModel load_model(const fs::path& file, int parallel_override)
+{
+    study::ComparisonModel m = study::read_comparison_model(file);
+    m.exe = self_exe();
+    m.salt = study::program_fingerprint(m.exe.string());
+    if (parallel_override > 0) m.run.parallel = parallel_override;
+    return m;
+}
+
+std::vector<std::string> write_comparison(const fs::path& dir, const study::MeasurementSet& set,
+                                          const std::vector<study::Condition>& conditions,
+                                          const std::vector<ModelColumn>& models, io::HtmlReport& report, io::Json& json)
+{
+    // CSV, one row per record and model.
+    std::ostringstream csv;
+    csv << "model,record,where,observable,conditions,measured,uncertainty,predicted,z,relative_error,fails\n";
+    for (const auto& mc : models)
+        for (const auto& r : mc.stats.rows)
+            csv << '"' << mc.label << "\"," << r.record << ",\"" << r.where << "\"," << r.observable << ",\""
+                << conditions[r.condition].text() << "\"," << num(r.measured, 10) << ',' << num(r.u, 10) << ','
+                << num(r.predicted, 10) << ',' << num(r.z, 6) << ',' << num(r.relative_error, 6) << ','
+                << (r.fails ? 1 : 0) << '\n';
+    io::write_file_atomic(dir / "comparison.csv", csv.str());
+
+    // Error table.
+    report.heading("Aggregate error");
+    std::vector<std::vector<io::HtmlCell>> rows;
+    for (const auto& mc : models) {
+        const auto& s = mc.stats;
+        const bool lof = s.p < 0.01;
+        rows.push_back({mc.label, num(100 * s.mean_relative_error, 3) + " %", num(s.chi2, 4) + " / " + num(s.dof, 3),
+                        num(s.chi2_per_dof, 3), {num(s.p, 3), lof ? "fail" : "ok"},
+                        std::to_string(s.failing) + " of " + std::to_string(s.rows.size())});
+    }
+    report.table({"model", "mean relative error |F_exp - F_sim|/F_exp", "chi2 / dof", "chi2/dof", "lack-of-fit p",
+                  "records with |z| > 2"},
+                 rows, "Lack of fit against the measurement scatter: p < 0.01 says the model does not fit.");
+    std::set<std::string> observables;
+    for (const auto& r : models.front().stats.rows) observables.insert(r.observable);
+    {
+        std::vector<std::string> head = {"model"};
+        for (const auto& o : observables) head.push_back("RMSE " + o);
+        std::vector<std::vector<io::HtmlCell>> rr;
+        for (const auto& mc : models) {
+            std::vector<io::HtmlCell> row = {mc.label};
+            for (const auto& o : observables) row.push_back(num(mc.stats.rmse.at(o), 4));
+            rr.push_back(row);
+        }
+        report.table(head, rr, "Root-mean-square error per observable, in its own SI unit");
+    }
+
+    // Parity plots: each observable scaled by its mean measured value.
+    std::map<std::string, double> scale;
+    {
+        std::map<std::string, std::pair<double, int>> acc;
+        for (const auto& r : models.front().stats.rows) {
+            acc[r.observable].first += std::abs(r.measured);
+            ++acc[r.observable].second;
+        }
+        for (const auto& [k, a] : acc) scale[k] = a.first > 0 ? a.first / a.second : 1;
+    }
+    std::vector<std::string> parity_files, parity_caps;
+    for (std::size_t k = 0; k < models.size(); ++k) {
+        plot::Figure f;
+        f.title = "Parity: " + models[k].label;
+        f.x_axis.label = "measured / mean measured";
+        f.y_axis.label = "predicted / mean measured";
+        double lo = 1e300, hi = -1e300;
+        for (const auto& o : observables) {
+            plot::Series s;
+            s.label = o;
+            s.style = plot::Style::markers;
+            for (const auto& r : models[k].stats.rows) {
+                if (r.observable != o) continue;
+                s.x.push_back(r.measured / scale[o]);
+                s.y.push_back(r.predicted / scale[o]);
+                s.y_err.push_back(r.u / scale[o]);
+                lo = std::min({lo, s.x.back(), s.y.back()});
+                hi = std::max({hi, s.x.back(), s.y.back()});
+            }
+            f.series.push_back(s);
+        }
+        plot::Series diag;
+        diag.label = "1:1";
+        diag.x = {lo, hi};
+        diag.y = {lo, hi};
+        diag.colour = "#444444";
+        diag.dashed = true;
+        f.series.push_back(diag);
+        const std::string name = "parity_" + std::to_string(k + 1) + ".svg";
+        plot::write_svg(dir / name, f);
+        parity_files.push_back(name);
+        parity_caps.push_back(models[k].label);
+    }
+    report.heading("Measured against predicted");
+    report.figures(parity_files, parity_caps);
+
+    // Standardised residuals against each numeric condition.
+    std::set<std::string> cond_names;
+    for (const auto& c : conditions)
+        for (const auto& kv : c.values) cond_names.insert(kv.first);
+    report.heading("Standardised residuals z = (measured - predicted) / u");
+    std::vector<std::string> res_files, res_caps;
+    for (const auto& cn : cond_names) {
+        for (std::size_t k = 0; k < models.size(); ++k) {
+            plot::Figure f;
+            f.title = "Residuals vs " + cn + ": " + models[k].label;
+            f.x_axis.label = cn + " (SI)";
+            f.y_axis.label = "z";
+            for (const auto& o : observables) {
+                plot::Series s;
+                s.label = o;
+                s.style = plot::Style::markers;
+                for (const auto& r : models[k].stats.rows) {
+                    if (r.observable != o) continue;
+                    s.x.push_back(conditions[r.condition].values.at(cn));
+                    s.y.push_back(r.z);
+                }
+                f.series.push_back(s);
+            }
+            f.ref_lines.push_back(plot::RefLine::horizontal(2, "|z| = 2"));
+            f.ref_lines.push_back(plot::RefLine::horizontal(-2));
+            f.ref_lines.push_back(plot::RefLine::horizontal(0, "", "#999999"));
+            const std::string name = "residuals_" + cn + "_" + std::to_string(k + 1) + ".svg";
+            plot::write_svg(dir / name, f);
+            res_files.push_back(name);
+            res_caps.push_back(models[k].label);
+        }
+    }
+    if (!res_files.empty()) report.figures(res_files, res_caps);
+
+    // Where it fails (last model).
+    std::vector<std::string> fails;
+    for (const auto& r : models.back().stats.rows)
+        if (r.fails)
+            fails.push_back(r.observable + " at " + conditions[r.condition].text() + ": measured " + num(r.measured) +
+                            ", predicted " + num(r.predicted) + " (z = " + num(r.z, 3) + ", " + r.where + ")");
+    report.heading("Where it fails: " + models.back().label);
+    if (fails.empty()) report.paragraph("Every residual lies within twice its measurement uncertainty.", "ok");
+    else report.bullets(fails);
+
+    // Per-record table.
+    std::vector<std::string> head = {"observable", "conditions", "measured", "u"};
+    for (const auto& mc : models) {
+        head.push_back("predicted (" + mc.label + ")");
+        head.push_back("z (" + mc.label + ")");
+    }
+    std::vector<std::vector<io::HtmlCell>> rr;
+    for (std::size_t i = 0; i < models.front().stats.rows.size(); ++i) {
+        const auto& r0 = models.front().stats.rows[i];
+        std::vector<io::HtmlCell> row = {r0.observable, conditions[r0.condition].text(), num(r0.measured), num(r0.u, 3)};
+        for (const auto& mc : models) {
+            const auto& r = mc.stats.rows[i];
+            row.push_back(num(r.predicted));
+            row.push_back({num(r.z, 3), r.fails ? "fail" : ""});
+        }
+        rr.push_back(row);
+    }
+    report.heading("Every record", 3);
+    report.table(head, rr);
+    report.link("comparison.csv", "comparison.csv (every record, every model)");
+
+    // JSON.
+    io::Json ms = io::Json::array();
+    for (const auto& mc : models) {
+        io::Json m = io::Json::object();
+        m["label"] = mc.label;
+        m["records"] = static_cast<long long>(mc.stats.rows.size());
+        m["mean_relative_error"] = mc.stats.mean_relative_error;
+        m["chi2"] = mc.stats.chi2;
+        m["dof"] = mc.stats.dof;
+        m["chi2_per_dof"] = mc.stats.chi2_per_dof;
+        m["lack_of_fit_p"] = mc.stats.p;
+        m["rms_z"] = mc.stats.rms_z;
+        m["failing"] = static_cast<long long>(mc.stats.failing);
+        io::Json rm = io::Json::object();
+        for (const auto& [k, v] : mc.stats.rmse) rm[k] = v;
+        m["rmse"] = rm;
+        io::Json recs = io::Json::array();
+        for (const auto& r : mc.stats.rows) {
+            io::Json x = io::Json::object();
+            x["observable"] = r.observable;
+            x["conditions"] = conditions[r.condition].text();
+            x["measured"] = r.measured;
+            x["uncertainty"] = r.u;
+            x["predicted"] = r.predicted;
+            x["z"] = r.z;
+            x["fails"] = r.fails;
+            recs.push_back(x);
+        }
+        m["rows"] = recs;
+        ms.push_back(m);
+    }
+    json["models"] = ms;
+    io::Json fj = io::Json::array();
+    for (const auto& f : fails) fj.push_back(f);
+    json["where_it_fails"] = fj;
+    (void)set;
+    return fails;
+}
+
+}  // namespace clamdem
