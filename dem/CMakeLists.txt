@@ -65,9 +65,11 @@ if(CLAMDEM_TESTS)
     # the fixture primes (about 4 min on 2 cores), then about 1 min per case.
     set(CLAMDEM_HIDDEN_CASES measurement_chain orientation_scatter size_mass_scatter air_drag null omission confounding)
     add_test(NAME dem.hiddenEffects.fixture COMMAND clamdem_tests "hidden effects: fixture")
-    set_tests_properties(dem.hiddenEffects.fixture PROPERTIES FIXTURES_SETUP hidden_effects TIMEOUT 1500)
+    # COST: the longest tests start first, so the short ones fill the other slots.
+    set_tests_properties(dem.hiddenEffects.fixture PROPERTIES FIXTURES_SETUP hidden_effects TIMEOUT 1500 COST 1000)
     foreach(c ${CLAMDEM_HIDDEN_CASES})
         add_test(NAME dem.hiddenEffects.${c} COMMAND clamdem_tests "hidden effects: ${c}")
-        set_tests_properties(dem.hiddenEffects.${c} PROPERTIES FIXTURES_REQUIRED hidden_effects TIMEOUT 1200)
+        set_tests_properties(dem.hiddenEffects.${c} PROPERTIES FIXTURES_REQUIRED hidden_effects TIMEOUT 1200 COST 500)
     endforeach()
+    set_tests_properties(dem.hiddenEffects.orientation_scatter PROPERTIES COST 900)
 endif()
