@@ -38,6 +38,14 @@ add_test(NAME openfoam.clamJet.quick
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(openfoam.clamJet.quick PROPERTIES TIMEOUT 600)
 
+# The unresolved (Model A) coupling: a settling sphere against each drag
+# law's terminal velocity (Gidaspow against Schiller-Naumann), a fixed bed
+# against Ergun, the fluid-particle momentum balance, serial vs 2 ranks.
+add_test(NAME openfoam.unresolved
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/run_unresolved.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(openfoam.unresolved PROPERTIES TIMEOUT 300)
+
 # The clam builder and the drop test from the command line (coarse clam,
 # 130 cm): density and overlap targets, impulse and momentum balance.
 add_test(NAME clamdem.clamDrop.quick

@@ -42,13 +42,24 @@ Description
     from constant/turbulenceProperties in the same way. The coupling is one
     object of clamfoam's library libdemCoupling (Foam::demCoupling),
     configured by constant/demCouplingProperties:
+    - once per time step, before the PIMPLE loop, it prepares what the fluid
+      needs of the particles (mode \c unresolved: the void fraction and the
+      drag exchange fields of the DEM state);
     - once per time step, after the PIMPLE loop, it maps the fluid loads to
       the DEM particles (mode \c surface: pressure and wall shear on the
-      clam's wall patch, to its surface shell particles) and advances the
-      DEM by whole substeps to the new fluid time;
+      clam's wall patch, to its surface shell particles; mode
+      \c unresolved: drag, pressure gradient, viscous and buoyancy forces
+      per particle) and advances the DEM by whole substeps to the new fluid
+      time;
     - at write times it writes the DEM (ParaView series and checkpoint).
     Without constant/demCouplingProperties, or with \c active \c false,
     the solver is pimpleFoam.
+
+    With mode \c unresolved and \c coupling \c twoWay the fluid solves
+    CFDEMcoupling's "Model A" equations instead (UEqnA.H, pEqnA.H): the
+    void fraction alpha in continuity and momentum, -alpha grad(p), the
+    stress div(alpha R_eff) and the implicit drag exchange -Ksl (U - Us).
+    That branch has no MRF and no mesh motion.
 
     \heading Solver details
     The solver uses the PIMPLE (merged PISO-SIMPLE) algorithm to solve the
@@ -141,6 +152,8 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        coupling.prepare();
+
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
         {
@@ -172,12 +185,26 @@ int main(int argc, char *argv[])
                 }
             }
 
-            #include "UEqn.H"
-
-            // --- Pressure corrector loop
-            while (pimple.correct())
+            if (coupling.modelA())
             {
-                #include "pEqn.H"
+                // Unresolved coupling: void fraction and particle drag
+                #include "UEqnA.H"
+
+                // --- Pressure corrector loop
+                while (pimple.correct())
+                {
+                    #include "pEqnA.H"
+                }
+            }
+            else
+            {
+                #include "UEqn.H"
+
+                // --- Pressure corrector loop
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
             }
 
             if (pimple.turbCorr())

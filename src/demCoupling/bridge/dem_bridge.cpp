@@ -103,9 +103,14 @@ DemBridge::DemBridge(const DemBridgeSettings& settings) : impl_(new Impl)
     dem::ParticleStore& p = sim.particles;
     if (p.size() == 0) throw std::runtime_error("DEM case " + settings.case_file + " has no particles");
 
-    // Surface flags from the clam model, matched by id.
-    const auto flags = read_surface_flags(settings.model_dir);
-    if (flags.size() != p.size())
+    // Surface flags from the clam model, matched by id (none without a model:
+    // every particle is the case's own, none on the surface).
+    const bool has_model = !settings.model_dir.empty();
+    std::map<dem::Id, int> flags;
+    if (has_model) flags = read_surface_flags(settings.model_dir);
+    else
+        for (std::size_t i = 0; i < p.size(); ++i) flags[p.id[i]] = 0;
+    if (has_model && flags.size() != p.size())
         throw std::runtime_error("the DEM case has " + std::to_string(p.size()) + " particles, the clam model "
                                  + settings.model_dir + " " + std::to_string(flags.size())
                                  + ": the case's particles.file must be the model's particles.csv");
@@ -133,7 +138,8 @@ DemBridge::DemBridge(const DemBridgeSettings& settings) : impl_(new Impl)
         if (p.fixed[i]) m.fixed.push_back(static_cast<Index>(i));
         m.min_radius = std::min(m.min_radius, p.radius[i]);
     }
-    if (m.surface.empty()) throw std::runtime_error("the clam model has no surface particles (column 'surface')");
+    if (has_model && m.surface.empty())
+        throw std::runtime_error("the clam model has no surface particles (column 'surface')");
     if (settings.threads > 0) omp_set_num_threads(settings.threads);
     else if (m.run.threads > 0) omp_set_num_threads(m.run.threads);
     try {
@@ -159,8 +165,9 @@ DemBridge::DemBridge(const DemBridgeSettings& settings) : impl_(new Impl)
             throw std::runtime_error("holder: no wall '" + settings.holder_wall + "' in the DEM case; walls: "
                                      + (valid.empty() ? "(none)" : valid));
         }
-    } else {
-        throw std::runtime_error("holder type '" + settings.holder_type + "' unknown; valid: fixedParticles, wall");
+    } else if (settings.holder_type != "none") {
+        throw std::runtime_error("holder type '" + settings.holder_type
+                                 + "' unknown; valid: fixedParticles, wall, none");
     }
 }
 
@@ -197,7 +204,8 @@ std::string DemBridge::describe() const
 {
     const Impl& m = *impl_;
     std::ostringstream o;
-    o << "    DEM case " << m.settings.case_file << ", clam model " << m.settings.model_dir << "\n"
+    o << "    DEM case " << m.settings.case_file << ", clam model "
+      << (m.settings.model_dir.empty() ? std::string("(none)") : m.settings.model_dir) << "\n"
       << "    particles " << m.sim.particles.size() << " (surface " << m.surface.size() << ", held "
       << m.fixed.size() << "), bonds " << m.sim.bonds.size() << ", clam mass " << fmt(m.mass) << " kg\n"
       << "    DEM time step " << fmt(m.case_dt) << " s (allowed " << fmt(allowed_time_step()) << " s, set by "
@@ -274,6 +282,38 @@ AppliedLoad DemBridge::apply(const double* force_acc, const double* couple_acc, 
         p.t_ext[i] = tn;
     }
     return out;
+}
+
+double DemBridge::gravity(int k) const { return impl_->sim.settings.gravity[k]; }
+
+void DemBridge::particle_state(std::vector<double>& x, std::vector<double>& v, std::vector<double>& radius) const
+{
+    const dem::ParticleStore& p = impl_->sim.particles;
+    const std::size_t n = p.size();
+    x.resize(3 * n);
+    v.resize(3 * n);
+    radius.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int k = 0; k < 3; ++k) {
+            x[3 * i + k] = p.x[i][k];
+            v[3 * i + k] = p.v[i][k];
+        }
+        radius[i] = p.radius[i];
+    }
+}
+
+void DemBridge::set_particle_forces(const double* force)
+{
+    // As in apply(): the force of the last evaluation (used by the first
+    // half kick of the next step) is brought up to date with the new load.
+    dem::ParticleStore& p = impl_->sim.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 fn(force[3 * i], force[3 * i + 1], force[3 * i + 2]);
+        p.f[i] += fn - p.f_ext[i];
+        p.torque[i] -= p.t_ext[i];
+        p.f_ext[i] = fn;
+        p.t_ext[i] = Vec3::Zero();
+    }
 }
 
 void DemBridge::advance(long n, double dt)

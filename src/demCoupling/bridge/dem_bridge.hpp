@@ -7,7 +7,7 @@
 /// dem::Simulation behind a pointer. Data crosses in flat arrays of doubles,
 /// 3 per point.
 ///
-/// What the bridge does for the surface-load coupling:
+/// What the bridge does for the surface-load coupling (mode surface):
 ///   - builds the DEM from a case YAML (dem/include/dem/io/config.hpp) whose
 ///     particles are the clam model's (particles.file), reads the model's
 ///     `surface` column (dem/include/dem/clam/model.hpp), places the clam
@@ -19,6 +19,10 @@
 ///     whole substeps;
 ///   - reports the holder reaction, broken bonds and bond utilisation, and
 ///     writes VTK series and checkpoints.
+/// For the unresolved coupling (mode unresolved) the particles are the case
+/// YAML's own (no clam model, model_dir empty, holder "none" allowed): the
+/// bridge hands out their positions, velocities and radii and takes one
+/// force per particle.
 /// Errors are thrown as std::runtime_error with a message meant for the
 /// user; the OpenFOAM side turns them into FatalError.
 #include <cstddef>
@@ -30,10 +34,11 @@ namespace clamfoam {
 
 struct DemBridgeSettings {
     std::string case_file;           ///< DEM case YAML
-    std::string model_dir;           ///< clam model directory (particles.csv with `surface`)
+    std::string model_dir;           ///< clam model directory (particles.csv with `surface`); empty: none
+                                     ///< (unresolved coupling: the case's particles, no surface)
     double rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< R, row major (model -> world)
     double position[3] = {0, 0, 0};  ///< world position of the model origin (centre of mass), m
-    std::string holder_type = "fixedParticles";  ///< "fixedParticles" or "wall"
+    std::string holder_type = "fixedParticles";  ///< "fixedParticles", "wall" or "none"
     bool holder_box_given = false;   ///< fixedParticles: select by a model-frame box ...
     double holder_box_min[3] = {0, 0, 0}, holder_box_max[3] = {0, 0, 0};  ///< m, model frame
     std::string holder_wall;         ///< wall: its name in the case YAML
@@ -101,6 +106,18 @@ public:
     /// the surface particles (zero elsewhere). Returns the conservation check.
     AppliedLoad apply(const double* force_acc, const double* couple_acc, const double* target_force,
                       const double* target_moment, const double* scales);
+
+    /// Gravity of the DEM case, m/s^2 (component k).
+    double gravity(int k) const;
+
+    /// Positions and velocities (3 per particle, m and m/s) and radii (m) of
+    /// all particles, in storage order (the vectors are resized to fit).
+    void particle_state(std::vector<double>& x, std::vector<double>& v, std::vector<double>& radius) const;
+
+    /// Sets the external force of every particle (3 per particle, N, storage
+    /// order) and zeroes the external torques; the loads hold until the next
+    /// call (unresolved coupling).
+    void set_particle_forces(const double* force);
 
     /// Advances n steps of dt (dt must not exceed allowed_time_step()).
     void advance(long n, double dt);

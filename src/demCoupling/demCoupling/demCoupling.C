@@ -87,7 +87,10 @@ void Foam::demCoupling::createDem()
 {
     clamfoam::DemBridgeSettings s;
     s.case_file = casePath(mesh_, dict_, "demCase");
-    s.model_dir = casePath(mesh_, dict_, "clamModel");
+    if (dict_.found("clamModel"))
+    {
+        s.model_dir = casePath(mesh_, dict_, "clamModel");
+    }
 
     // Placement: x = R x_model + position; R is the product of rotations
     // (axis, angle in degrees) applied in the order listed
@@ -140,10 +143,15 @@ void Foam::demCoupling::createDem()
     }
 
     // Holder
-    const dictionary& holder = dict_.subDict("holder");
+    dictionary holderNone;
+    holderNone.add("type", word("none"));
+    const dictionary& holder =
+        dict_.found("holder") ? dict_.subDict("holder") : holderNone;
     s.holder_type = holder.get<word>("type");
 
-    if (s.holder_type == "fixedParticles")
+    if (s.holder_type == "none")
+    {}
+    else if (s.holder_type == "fixedParticles")
     {
         if (holder.found("box"))
         {
@@ -165,7 +173,7 @@ void Foam::demCoupling::createDem()
         FatalIOErrorInFunction(holder)
             << "Unknown holder type " << s.holder_type << nl << nl
             << "Valid holder types :" << nl
-            << "2(fixedParticles wall)" << nl
+            << "3(fixedParticles wall none)" << nl
             << exit(FatalIOError);
     }
 
@@ -177,7 +185,9 @@ void Foam::demCoupling::createDem()
     }
 
     Info<< "demCoupling: DEM case " << s.case_file << nl
-        << "    clam model " << s.model_dir << nl
+        << "    clam model "
+        << (s.model_dir.empty() ? std::string("(none)") : s.model_dir)
+        << nl
         << "    placement: position " << position << " m, rotations "
         << flatOutput(rotations) << " (axis, deg)" << endl;
 
@@ -557,6 +567,43 @@ Foam::demCoupling::~demCoupling()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::demCoupling::prepare()
+{
+    if (!active_)
+    {
+        return;
+    }
+    const clock::time_point t0 = clock::now();
+    fluidSeconds_ +=
+        std::chrono::duration<double>(t0 - mark_).count();
+    model_->prepare();
+    mark_ = clock::now();
+    couplingSeconds_ += std::chrono::duration<double>(mark_ - t0).count();
+}
+
+
+bool Foam::demCoupling::modelA() const
+{
+    return
+        active_
+     && isA<demCouplingModels::unresolved>(model_())
+     && refCast<const demCouplingModels::unresolved>(model_()).twoWay();
+}
+
+
+const Foam::demCouplingModels::unresolved&
+Foam::demCoupling::unresolvedModel() const
+{
+    if (!active_ || !isA<demCouplingModels::unresolved>(model_()))
+    {
+        FatalErrorInFunction
+            << "The coupling mode is not unresolved"
+            << abort(FatalError);
+    }
+    return refCast<const demCouplingModels::unresolved>(model_());
+}
+
 
 void Foam::demCoupling::update()
 {

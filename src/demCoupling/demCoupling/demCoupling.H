@@ -93,12 +93,12 @@ Usage
         Property    | Description                               | Required | Default
         active      | switch the coupling on                    | no  | true
         demCase     | DEM case YAML (particles: the model's)    | yes |
-        clamModel   | clam model directory (particles.csv)      | yes |
+        clamModel   | clam model directory (particles.csv); mode surface | surface |
         placement   | position and rotations of the clam        | no  | origin, none
-        holder      | fixedParticles (box or 'fixed' column) or wall | yes |
+        holder      | fixedParticles (box or 'fixed' column), wall or none | no | none
         subStepping | exact or adjust                           | no  | exact
         demThreads  | OpenMP threads of the DEM                 | no  | 0
-        mode        | coupling mode (surface)                   | yes |
+        mode        | coupling mode (surface, unresolved)       | yes |
         writeDem    | write the DEM VTK series at write times   | no  | true
     \endtable
 
@@ -115,6 +115,7 @@ SourceFiles
 #include "OFstream.H"
 #include "autoPtr.H"
 #include "demCouplingModel.H"
+#include "unresolved.H"
 #include "dem_bridge.hpp"
 #include <chrono>
 
@@ -255,6 +256,19 @@ public:
         {
             return model_->loads();
         }
+
+        //- Start a fluid step: call once per time step before the PIMPLE
+        //  loop (mode unresolved: void fraction and exchange fields of the
+        //  particles now)
+        void prepare();
+
+        //- Does the fluid solve CFDEM's "Model A" equations (mode
+        //  unresolved, coupling twoWay)?
+        bool modelA() const;
+
+        //- The unresolved mode (void fraction, exchange fields); a fatal
+        //  error in any other mode
+        const demCouplingModels::unresolved& unresolvedModel() const;
 
         //- Couple one fluid step: call once per time step after the PIMPLE
         //  loop. Sets the fluid loads on the DEM and advances it to the

@@ -44,8 +44,10 @@ Description
 
     Available modes:
     - \c surface: loads on the clam's outer surface patch, mapped to the
-      surface shell particles (demCouplingModels::surface).
-    The unresolved (void-fraction and drag) mode is to come.
+      surface shell particles (demCouplingModels::surface);
+    - \c unresolved: particles smaller than the cells, through a void
+      fraction and drag laws, CFDEMcoupling's "Model A"
+      (demCouplingModels::unresolved).
 
 SourceFiles
     demCouplingModel.C
@@ -193,6 +195,11 @@ public:
 
 
     // Member Functions
+
+        //- At the start of a fluid step, before the PIMPLE loop: what the
+        //  fluid equations need of the particles (nothing by default)
+        virtual void prepare()
+        {}
 
         //- Compute the fluid loads of the current fluid state, reduce them
         //  over all processors and set them on the DEM particles

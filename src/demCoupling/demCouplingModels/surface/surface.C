@@ -84,6 +84,14 @@ Foam::demCouplingModels::surface::surface
             << exit(FatalIOError);
     }
 
+    if (dem_.n_surface() == 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "mode surface needs a clam model with surface particles:"
+            << " set clamModel in constant/demCouplingProperties"
+            << exit(FatalIOError);
+    }
+
     const word correction
     (
         coeffs_.getOrDefault<word>("momentCorrection", "couple")

@@ -1,0 +1,182 @@
+#!/bin/bash
+# clamfoam integration test: the unresolved (Model A) coupling of
+# demPimpleFoam (src/demCoupling/demCouplingModels/unresolved).
+#
+# Usage: tests/openfoam/run_unresolved.sh
+#
+# The tutorials tutorials/demPimpleFoam/settlingSphere and packedBed, each
+# run in fresh copies under tests/openfoam/run/unresolved/:
+#
+# 1. settlingSphere: one glass sphere (d = 1 mm, 2500 kg/m3) settles from
+#    rest in a quiescent liquid (1000 kg/m3, nu = 1e-5 m2/s), one-way
+#    coupled, once per drag law. Checks:
+#    - Gidaspow (Wen-Yu branch at alpha ~ 1): the terminal velocity is the
+#      Schiller-Naumann one, (rho_p - rho) V g = 1/2 C_d rho A u^2 with
+#      C_d = 24/Re (1 + 0.15 Re^0.687), within 3 % (u = 0.0550 m/s,
+#      Re = 5.5);
+#    - every law (DiFelice, Gidaspow, KochHill): the terminal velocity
+#      solves the law's own balance at the void fraction of the sphere's
+#      cell, 1 - V_p/V_c, within 0.5 % (the formulas are coded here again,
+#      independently of the C++);
+#    - the velocity has converged: it changed by less than 0.1 % over the
+#      last 50 ms.
+# 2. packedBed: water (nu = 1e-6 m2/s) at a superficial 0.01 m/s through a
+#    fixed simple-cubic bed of 1 mm spheres (void fraction 1 - pi/6),
+#    two-way, Gidaspow (Ergun branch), divided void fraction, serial and on
+#    2 MPI ranks (the processor boundary cuts the bed). Checks:
+#    - the pressure gradient inside the bed is Ergun's,
+#      dp/dz = 150 mu (1-a)^2 U/(a^3 d^2) + 1.75 rho (1-a) U^2/(a^3 d),
+#      within 5 % (4.65 kPa/m);
+#    - the fluid force on the bed (minus the holder reaction) equals the
+#      pressure drop over the channel times its section, within 1 %;
+#    - momentum: the fluid's loss sum rho V (Ksl U - KslUs) equals the drag
+#      on the particles every step, relative defect <= 1e-12;
+#    - serial and 2 ranks: pressure drop and bed force within 1e-6 relative;
+#    - the same bed with explicit momentum exchange (serial): Ergun within
+#      5 %, momentum defect <= 1e-12.
+# Exits non-zero with a message on the first failure.
+cd "${0%/*}" || exit
+here=$(pwd -P)
+repo=$(cd ../.. && pwd -P)
+cases=$repo/tutorials/demPimpleFoam
+run=$here/run/unresolved
+
+snTol=0.03          # Gidaspow terminal velocity against Schiller-Naumann
+lawTol=0.005        # each law against its own balance
+convTol=0.001       # change over the last 50 ms
+ergunTol=0.05       # bed pressure gradient against Ergun
+forceTol=0.01       # bed force against the channel pressure drop
+defectTol=1e-12     # fluid-particle momentum balance
+parallelTol=1e-6
+
+fail() { echo "run_unresolved: FAILED: $*" >&2; exit 1; }
+
+# shellcheck source=../../etc/bashrc
+. "$repo/etc/bashrc" || fail "cannot source $repo/etc/bashrc"
+command -v demPimpleFoam >/dev/null || fail "demPimpleFoam not found (run ./Allwmake)"
+export OMP_NUM_THREADS=1
+
+rm -rf "$run" && mkdir -p "$run" || fail "cannot make $run"
+
+makeCase() {  # makeCase <source case> <dest>
+    mkdir -p "$2"
+    cp -r "$1/system" "$1/constant" "$2/" && cp -r "$1/0.orig" "$2/0" \
+        || fail "cannot copy $1"
+    rm -rf "$2/constant/polyMesh"
+}
+runIn() {  # runIn <dir> <log> <command...>
+    local dir=$1 log=$2
+    shift 2
+    (cd "$dir" && "$@") > "$dir/$log" 2>&1 || { tail -n 20 "$dir/$log" >&2; fail "$* in $dir (see $dir/$log)"; }
+}
+lastRow() { grep -v '^#' "$1" | tail -n 1; }
+
+# ---------------------------------------------------------------- settling
+# Terminal velocity of a law: bisection on beta(alpha, u) u = (rho_p - rho) V g
+terminal() {  # terminal <law> <alpha>
+    awk -v law="$1" -v a="$2" 'function pw(x, y) { return exp(y * log(x)) }
+    function beta(u,   Re, chi, Cd, phi, F0, F3, Vp, A) {
+        Vp = pi * d^3 / 6; A = pi * d^2 / 4; Re = a * u * d / nu
+        if (law == "DiFelice") {
+            chi = 3.7 - 0.65 * exp(-0.5 * (1.5 - log(Re) / log(10))^2)
+            Cd = (0.63 + 4.8 / sqrt(Re))^2
+            return 0.5 * Cd * rho * A * pw(a, 2 - chi) * u
+        }
+        if (law == "Gidaspow") {
+            Cd = Re < 1000 ? 24 / Re * (1 + 0.15 * pw(Re, 0.687)) : 0.44
+            return Vp * 0.75 * Cd * rho * u / d * pw(a, -1.65)
+        }
+        phi = 1 - a
+        F0 = (1 + 3 * sqrt(phi / 2) + 135 / 64 * phi * log(phi) + 16.14 * phi) \
+             / (1 + 0.681 * phi - 8.48 * phi^2 + 8.16 * phi^3)
+        F3 = 0.0673 + 0.212 * phi + 0.0232 / a^5
+        return 3 * pi * rho * nu * d * a^2 * (F0 + 0.5 * F3 * Re)
+    }
+    BEGIN {
+        pi = atan2(0, -1); d = 1e-3; rho = 1000; rhop = 2500; nu = 1e-5; g = 9.81
+        W = (rhop - rho) * pi * d^3 / 6 * g
+        lo = 1e-6; hi = 1
+        for (k = 0; k < 200; ++k) { m = 0.5 * (lo + hi); if (beta(m) * m > W) hi = m; else lo = m }
+        printf "%.10g\n", 0.5 * (lo + hi)
+    }'
+}
+# Schiller-Naumann at alpha = 1 is the Gidaspow balance at alpha = 1
+uSN=$(terminal Gidaspow 1)
+alphaCell=$(awk 'BEGIN { printf "%.12g\n", 1 - atan2(0, -1) / 6 * 1e-9 / 125e-9 }')
+echo "run_unresolved: Schiller-Naumann terminal velocity $uSN m/s; void fraction of the sphere's cell $alphaCell"
+
+makeCase "$cases/settlingSphere" "$run/settlingMesh"
+runIn "$run/settlingMesh" log.blockMesh blockMesh
+for law in Gidaspow DiFelice KochHill; do
+    c=$run/settling_$law
+    cp -r "$run/settlingMesh" "$c"
+    sed -i "s/^\( *drag \+\)[A-Za-z]\+;/\1$law;/" "$c/constant/demCouplingProperties"
+    grep -q "drag *$law;" "$c/constant/demCouplingProperties" || fail "cannot set drag $law"
+    runIn "$c" log.demPimpleFoam demPimpleFoam
+    hist=$c/postProcessing/demCoupling/0/particles.dat
+    [ -s "$hist" ] || fail "$law: no $hist"
+    u=$(lastRow "$hist" | awk '{ printf "%.10g\n", -$5 }')
+    u50=$(grep -v '^#' "$hist" | awk '$1 <= 0.15 + 1e-9 { v = -$5 } END { printf "%.10g\n", v }')
+    uLaw=$(terminal "$law" "$alphaCell")
+    awk -v law="$law" -v u="$u" -v u50="$u50" -v uLaw="$uLaw" -v uSN="$uSN" \
+        -v lawTol="$lawTol" -v snTol="$snTol" -v convTol="$convTol" 'BEGIN {
+        e = (u - uLaw) / uLaw; c = (u - u50) / u
+        printf "run_unresolved: %-9s terminal %.6g m/s, law balance %.6g m/s (%+.3f %%), change over 50 ms %+.2e", law, u, uLaw, 100 * e, c
+        bad = (e > lawTol || -e > lawTol || c > convTol || -c > convTol)
+        if (law == "Gidaspow") {
+            s = (u - uSN) / uSN
+            printf ", Schiller-Naumann %.6g m/s (%+.3f %%)", uSN, 100 * s
+            if (s > snTol || -s > snTol) bad = 1
+        }
+        printf "\n"
+        exit bad }' || fail "$law: terminal velocity outside the tolerances"
+done
+
+# ---------------------------------------------------------------- packed bed
+makeCase "$cases/packedBed" "$run/bedSerial"
+"$cases/packedBed/scripts/makeBed" > "$run/bedSerial/constant/dem/bed.csv" || fail "makeBed"
+runIn "$run/bedSerial" log.blockMesh blockMesh
+cp -r "$run/bedSerial" "$run/bedParallel"
+cp -r "$run/bedSerial" "$run/bedExplicit"
+sed -i 's/^\( *coupling \+twoWay;\)/\1\n    momentumCoupling explicit;/' "$run/bedExplicit/constant/demCouplingProperties"
+grep -q "momentumCoupling explicit;" "$run/bedExplicit/constant/demCouplingProperties" \
+    || fail "cannot set momentumCoupling explicit"
+runIn "$run/bedSerial" log.demPimpleFoam demPimpleFoam
+runIn "$run/bedExplicit" log.demPimpleFoam demPimpleFoam
+grep -q "explicit momentum exchange" "$run/bedExplicit/log.demPimpleFoam" || fail "the explicit bed is not explicit"
+runIn "$run/bedParallel" log.decomposePar decomposePar
+runIn "$run/bedParallel" log.demPimpleFoam mpirun -np 2 --oversubscribe demPimpleFoam -parallel
+grep -q "nProcs : 2" "$run/bedParallel/log.demPimpleFoam" || fail "the bed did not run on 2 ranks"
+
+bedFigures() {  # bedFigures <case>: dpBed[Pa/m] dpChannel[Pa] Fz[N] maxDefect
+    local c=$1
+    local p h d
+    p=$(lastRow "$c/postProcessing/probes/0/p")
+    h=$(lastRow "$c/postProcessing/demCoupling/0/holderReaction.dat")
+    d=$(grep -v '^#' "$c/postProcessing/demCoupling/0/particles.dat" \
+        | awk '{ m = ($13 > m ? $13 : m) } END { printf "%.3e\n", m }')
+    echo "$p" "$h" "$d" | awk '{ rho = 1000
+        printf "%.12g %.12g %.12g %s\n", rho * ($3 - $4) / 0.011, rho * ($2 - $5), -$9, $NF }'
+}
+read -r dpS dPS fzS defS < <(bedFigures "$run/bedSerial")
+read -r dpP dPP fzP defP < <(bedFigures "$run/bedParallel")
+read -r dpE dPE fzE defE < <(bedFigures "$run/bedExplicit")
+awk -v dp="$dpS" -v dP="$dPS" -v fz="$fzS" -v def="$defS" -v defP="$defP" \
+    -v dpP="$dpP" -v dPP="$dPP" -v fzP="$fzP" -v ergunTol="$ergunTol" -v forceTol="$forceTol" \
+    -v dpE="$dpE" -v defE="$defE" \
+    -v defectTol="$defectTol" -v parTol="$parallelTol" 'function abs(x) { return x < 0 ? -x : x }
+BEGIN {
+    a = 1 - atan2(0, -1) / 6; mu = 1e-3; rho = 1000; U = 0.01; d = 1e-3; A = 16e-6
+    ergun = 150 * mu * (1 - a)^2 * U / (a^3 * d^2) + 1.75 * rho * (1 - a) * U^2 / (a^3 * d)
+    e = (dp - ergun) / ergun; f = (fz - dP * A) / (dP * A)
+    printf "run_unresolved: bed dp/dz %.6g Pa/m, Ergun %.6g Pa/m (%+.3f %%)\n", dp, ergun, 100 * e
+    printf "run_unresolved: bed force %.6g N, channel pressure drop x section %.6g N (%+.3f %%)\n", fz, dP * A, 100 * f
+    printf "run_unresolved: momentum defect max %s (serial), %s (2 ranks)\n", def, defP
+    s1 = abs(dpP - dp) / abs(dp); s2 = abs(fzP - fz) / abs(fz)
+    printf "run_unresolved: serial vs 2 ranks: dp/dz %.2e, bed force %.2e (relative)\n", s1, s2
+    eE = (dpE - ergun) / ergun
+    printf "run_unresolved: explicit exchange: bed dp/dz %.6g Pa/m (%+.3f %%), momentum defect max %s\n", dpE, 100 * eE, defE
+    bad = abs(e) > ergunTol || abs(f) > forceTol || def + 0 > defectTol || defP + 0 > defectTol \
+        || s1 > parTol || s2 > parTol || abs(eE) > ergunTol || defE + 0 > defectTol
+    exit bad }' || fail "packed bed outside the tolerances"
+echo "run_unresolved: passed"
