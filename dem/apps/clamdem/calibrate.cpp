@@ -27,13 +27,7 @@ int cmd_calibrate(int argc, char** argv)
             std::cout << usage;
             return 0;
         } else if (a == "--parallel" && i + 1 < argc) {
-            char* end = nullptr;
-            const long n = std::strtol(argv[++i], &end, 10);
-            if (!end || *end || n < 1) {
-                std::cerr << "clamdem calibrate: --parallel needs a positive integer\n" << usage;
-                return 2;
-            }
-            opt.parallel = static_cast<int>(n);
+            opt.parallel = positive_int_option("calibrate", "--parallel", argv[++i]);
         } else if (a == "--quiet") {
             opt.quiet = true;
         } else if (!a.empty() && a[0] != '-' && file.empty()) {

@@ -51,11 +51,7 @@ int cmd_compare(int argc, char** argv)
         } else if (a == "--output" && i + 1 < argc) {
             out = argv[++i];
         } else if (a == "--parallel" && i + 1 < argc) {
-            parallel = std::atoi(argv[++i]);
-            if (parallel < 1) {
-                std::cerr << "clamdem compare: --parallel needs a positive integer\n";
-                return 2;
-            }
+            parallel = positive_int_option("compare", "--parallel", argv[++i]);
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] != '-') {

@@ -157,7 +157,7 @@ int cmd_diagnose(int argc, char** argv)
         } else if (a == "--output" && more) {
             out = argv[++i];
         } else if (a == "--parallel" && more) {
-            parallel = std::atoi(argv[++i]);
+            parallel = positive_int_option("diagnose", "--parallel", argv[++i]);
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] != '-') {

@@ -16,13 +16,18 @@
 //                                  (mean 1) on the shell-shell normal_strength, one
 //                                  draw per specimen, applied through the drop
 //                                  YAML's physics override; 0: off
+//     size_cv: 0                   coefficient of variation of a lognormal
+//                                  factor (mean 1) on the clam's linear size, one
+//                                  draw per specimen, applied as the drop YAML's
+//                                  specimen.size_scale (the model is scaled
+//                                  geometrically, density kept: mass ~ scale^3);
+//                                  clipped to [0.5, 2]; 0: off
 //   vtk_interval: 0                s; VTK frames per specimen (0: none, the default)
 //   parallel: 2                    child processes at a time
 //   threads_per_job: 1             OMP_NUM_THREADS of each child
 //   timeout: 0                     s per run; 0: none
 //   output: DIR                    default <batch stem>_results next to the file
 //   cache: cache                   run cache, relative to output
-// Size scatter is not offered: it needs one clam model per size (clamdem build).
 //
 // Each specimen's resolved drop YAML (model as an absolute path, height,
 // orientation, seed, physics) is a job `clamdem drop {input} --output {dir}`;
@@ -35,6 +40,7 @@
 // peak_force.csv/.svg (the 130 cm specimens), batch_summary.json.
 #include "commands.hpp"
 
+#include "dem/core/splitmix.hpp"
 #include "dem/core/types.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/json.hpp"
@@ -91,24 +97,7 @@ std::string g(double v, int prec = 10)
     return b;
 }
 
-// A uniform in (0, 1) and a standard normal from a splitmix64 stream: the same
-// numbers on every platform (std distributions are not portable).
-struct Rng {
-    std::uint64_t s;
-    std::uint64_t next()
-    {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
-    double normal()
-    {
-        const double u1 = uniform(), u2 = uniform();
-        return std::sqrt(-2 * std::log(u1)) * std::cos(2 * 3.14159265358979323846 * u2);
-    }
-};
+using Rng = dem::SplitMix64;
 
 fs::path self_exe()
 {
@@ -124,6 +113,7 @@ struct Specimen {
     std::uint64_t seed = 0;
     std::string orientation;
     double strength_factor = 1, normal_strength = 0;
+    double size_scale = 1;
 };
 
 struct Stats {
@@ -188,8 +178,7 @@ int cmd_drop_batch(int argc, char** argv)
                          "and peak-force statistics at 130 cm (keys: dem/apps/clamdem/drop_batch.cpp).\n";
             return 0;
         } else if (!std::strcmp(argv[i], "--parallel") && i + 1 < argc) {
-            parallel_override = std::atoi(argv[++i]);
-            if (parallel_override < 1) throw InputError("clamdem drop-batch: --parallel needs a positive integer");
+            parallel_override = positive_int_option("drop-batch", "--parallel", argv[++i]);
         } else if (file.empty()) file = argv[i];
         else throw InputError(std::string("clamdem drop-batch: unexpected argument '") + argv[i] + "'");
     }
@@ -217,8 +206,9 @@ int cmd_drop_batch(int argc, char** argv)
     const long seed = top.get_int("seed", 1, 0, 1000000000L);
     const std::string orientation = top.get_choice("orientation", "random", {"flat", "anterior", "posterior", "dorsal", "ventral", "random"});
     const io::YamlNode sc = top.section("scatter");
-    sc.keys({"strength_cv"});
+    sc.keys({"strength_cv", "size_cv"});
     const double strength_cv = sc.get("strength_cv", 0.0, 0, 10);
+    const double size_cv = sc.get("size_cv", 0.0, 0, 0.3);
     const double vtk_interval = top.get("vtk_interval", 0.0, 0, 10);
     study::RunnerOptions ro;
     ro.parallel = parallel_override > 0 ? parallel_override : static_cast<int>(top.get_int("parallel", 2, 1, 1024));
@@ -246,6 +236,7 @@ int cmd_drop_batch(int argc, char** argv)
     base["output"]["vtk_interval"] = g(vtk_interval);
     const double strength0 = strength_cv > 0 ? base_shell_strength(base, model_dir, file.string()) : 0;
     const double sig = std::sqrt(std::log1p(strength_cv * strength_cv)), mu = -0.5 * sig * sig;
+    const double sig_size = std::sqrt(std::log1p(size_cv * size_cv)), mu_size = -0.5 * sig_size * sig_size;
 
     std::vector<Specimen> spec;
     std::vector<study::Job> jobs;
@@ -268,6 +259,13 @@ int cmd_drop_batch(int argc, char** argv)
                 s.strength_factor = std::exp(mu + sig * r.normal());
                 s.normal_strength = strength0 * s.strength_factor;
                 d["physics"]["bonds"]["shell-shell"]["normal_strength"] = g(s.normal_strength, 17);
+            }
+            if (size_cv > 0) {
+                // Its own stream, so that switching size scatter on leaves
+                // the strength draws as they were
+                Rng r{s.seed ^ 0x9E3779B97F4A7C15ull};
+                s.size_scale = std::clamp(std::exp(mu_size + sig_size * r.normal()), 0.5, 2.0);
+                d["specimen"]["size_scale"] = g(s.size_scale, 17);
             }
             YAML::Emitter em;
             em << d;
@@ -295,7 +293,7 @@ int cmd_drop_batch(int argc, char** argv)
         if (p && b) p = p->find(b);
         return p ? p->as_double() : std::numeric_limits<double>::quiet_NaN();
     };
-    std::string csv = "height_cm,specimen,seed,orientation,strength_factor,status,fractured,broken_shell_shell,"
+    std::string csv = "height_cm,specimen,seed,orientation,strength_factor,size_scale,status,fractured,broken_shell_shell,"
                       "largest_crack_mm,peak_raw_N,peak_measured_N,impulse_N_s,restitution,wall_s,run_dir\n";
     std::size_t n_failed = 0, n_cached = 0;
     double run_wall = 0;
@@ -307,7 +305,7 @@ int cmd_drop_batch(int argc, char** argv)
         run_wall += r.wall_s;
         const io::Json* fr = r.ok() ? r.summary.find("fractured") : nullptr;
         csv += g(100 * s.height, 6) + "," + std::to_string(s.index) + "," + std::to_string(s.seed) + "," + s.orientation +
-               "," + g(s.strength_factor, 6) + "," + study::to_string(r.status) + "," +
+               "," + g(s.strength_factor, 6) + "," + g(s.size_scale, 6) + "," + study::to_string(r.status) + "," +
                (fr ? (fr->as_bool() ? "1" : "0") : "") + ",";
         if (r.ok()) {
             csv += g(num(r.summary, "broken_bonds", "shell-shell"), 8) + "," + g(1e3 * num(r.summary, "largest_crack_m"), 6) +

@@ -6,6 +6,7 @@
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/svg_plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -43,6 +44,29 @@ std::pair<std::string, double> parse_effect_switch(const std::string& arg)
 }
 
 namespace {
+
+// One marker series per observable over the rows of a comparison, with the
+// point (x(r), y(r)) and the error bar err(r) of each of its rows.
+template <class Rows, class X, class Y, class E>
+std::vector<plot::Series> series_per_observable(const std::set<std::string>& observables, const Rows& rows, X x, Y y,
+                                                E err)
+{
+    std::vector<plot::Series> out;
+    for (const auto& o : observables) {
+        plot::Series s;
+        s.label = o;
+        s.style = plot::Style::markers;
+        for (const auto& r : rows) {
+            if (r.observable != o) continue;
+            s.x.push_back(x(r));
+            s.y.push_back(y(r));
+            s.y_err.push_back(err(r));
+        }
+        if (std::all_of(s.y_err.begin(), s.y_err.end(), [](double e) { return e == 0; })) s.y_err.clear();
+        out.push_back(s);
+    }
+    return out;
+}
 
 fs::path self_exe()
 {
@@ -121,21 +145,16 @@ std::vector<std::string> write_comparison(const fs::path& dir, const study::Meas
         f.title = "Parity: " + models[k].label;
         f.x_axis.label = "measured / mean measured";
         f.y_axis.label = "predicted / mean measured";
+        f.series = series_per_observable(
+            observables, models[k].stats.rows, [&](const auto& r) { return r.measured / scale[r.observable]; },
+            [&](const auto& r) { return r.predicted / scale[r.observable]; },
+            [&](const auto& r) { return r.u / scale[r.observable]; });
         double lo = 1e300, hi = -1e300;
-        for (const auto& o : observables) {
-            plot::Series s;
-            s.label = o;
-            s.style = plot::Style::markers;
-            for (const auto& r : models[k].stats.rows) {
-                if (r.observable != o) continue;
-                s.x.push_back(r.measured / scale[o]);
-                s.y.push_back(r.predicted / scale[o]);
-                s.y_err.push_back(r.u / scale[o]);
-                lo = std::min({lo, s.x.back(), s.y.back()});
-                hi = std::max({hi, s.x.back(), s.y.back()});
+        for (const auto& s : f.series)
+            for (std::size_t i = 0; i < s.x.size(); ++i) {
+                lo = std::min({lo, s.x[i], s.y[i]});
+                hi = std::max({hi, s.x[i], s.y[i]});
             }
-            f.series.push_back(s);
-        }
         plot::Series diag;
         diag.label = "1:1";
         diag.x = {lo, hi};
@@ -163,17 +182,10 @@ std::vector<std::string> write_comparison(const fs::path& dir, const study::Meas
             f.title = "Residuals vs " + cn + ": " + models[k].label;
             f.x_axis.label = cn + " (SI)";
             f.y_axis.label = "z";
-            for (const auto& o : observables) {
-                plot::Series s;
-                s.label = o;
-                s.style = plot::Style::markers;
-                for (const auto& r : models[k].stats.rows) {
-                    if (r.observable != o) continue;
-                    s.x.push_back(conditions[r.condition].values.at(cn));
-                    s.y.push_back(r.z);
-                }
-                f.series.push_back(s);
-            }
+            f.series = series_per_observable(
+                observables, models[k].stats.rows,
+                [&](const auto& r) { return conditions[r.condition].values.at(cn); },
+                [](const auto& r) { return r.z; }, [](const auto&) { return 0.0; });
             f.ref_lines.push_back(plot::RefLine::horizontal(2, "|z| = 2"));
             f.ref_lines.push_back(plot::RefLine::horizontal(-2));
             f.ref_lines.push_back(plot::RefLine::horizontal(0, "", "#999999"));

@@ -27,6 +27,7 @@
 #include "commands.hpp"
 #include "mvm_report.hpp"
 
+#include "dem/core/splitmix.hpp"
 #include "dem/core/types.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/json.hpp"
@@ -45,22 +46,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Rng {
-    std::uint64_t s;
-    std::uint64_t next()
-    {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
-    double normal()
-    {
-        const double u1 = uniform(), u2 = uniform();
-        return std::sqrt(-2 * std::log(u1)) * std::cos(2 * 3.14159265358979323846 * u2);
-    }
-};
+using Rng = dem::SplitMix64;
 
 const char* unit_of(const std::string& o)
 {
@@ -95,7 +81,7 @@ int cmd_synth(int argc, char** argv)
         } else if (a == "--output" && i + 1 < argc) {
             out_override = argv[++i];
         } else if (a == "--parallel" && i + 1 < argc) {
-            parallel = std::atoi(argv[++i]);
+            parallel = positive_int_option("synth", "--parallel", argv[++i]);
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] != '-' && file.empty()) {

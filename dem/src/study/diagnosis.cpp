@@ -1,6 +1,7 @@
 // Which missing effect explains the residuals (method in diagnosis.hpp).
 #include "dem/study/diagnosis.hpp"
 
+#include "dem/core/splitmix.hpp"
 #include "dem/study/distributions.hpp"
 
 #include <algorithm>
@@ -13,17 +14,7 @@ namespace dem::study {
 
 namespace {
 
-// splitmix64: the same resamples on every platform.
-struct Rng {
-    std::uint64_t s;
-    std::uint64_t next()
-    {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-};
+using Rng = SplitMix64;
 
 // Orthonormal basis of range(J) by column-pivoted QR.
 Eigen::MatrixXd range_basis(const Eigen::MatrixXd& J)

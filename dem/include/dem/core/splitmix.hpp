@@ -1,0 +1,34 @@
+#pragma once
+/// \file splitmix.hpp
+/// A small portable random stream: splitmix64 (Steele, Lea & Flood 2014),
+/// with a uniform in (0, 1) and a Box–Muller standard normal. The numbers are
+/// the same on every platform and compiler, which the std distributions do
+/// not promise; batch runs, synthetic data and resampling use it so that a
+/// seed reproduces a study exactly.
+#include <cmath>
+#include <cstdint>
+
+namespace dem {
+
+struct SplitMix64 {
+    std::uint64_t s;  ///< state; seed it directly
+
+    /// Next 64-bit output.
+    std::uint64_t next()
+    {
+        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    /// Uniform in (0, 1): the top 53 bits, centred in their interval.
+    double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+    /// Standard normal (Box–Muller, one of the pair).
+    double normal()
+    {
+        const double u1 = uniform(), u2 = uniform();
+        return std::sqrt(-2 * std::log(u1)) * std::cos(2 * 3.14159265358979323846 * u2);
+    }
+};
+
+}  // namespace dem
