@@ -55,6 +55,7 @@
 
 #include "dem/experiments/drop_test.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "dem/io/breaks.hpp"
 #include "dem/io/config.hpp"
 #include "dem/io/json.hpp"
 #include "dem/io/svg_plot.hpp"
@@ -297,7 +298,7 @@ int cmd_drop(int argc, char** argv)
         }
     });
     if (every_vtk) write_vtk(sim, dir, frame++, pvd_p, pvd_b);
-    write_breaks(sim, dir / "breaks.csv");
+    io::write_breaks(sim, dir / "breaks.csv");
     write_series(dir, r);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 

@@ -1,6 +1,6 @@
 #pragma once
-// Output shared by the clamdem commands: ParaView frames, break tables and
-// the progress clock.
+// Output shared by the clamdem commands: ParaView frames and the progress
+// clock (break tables: dem/io/breaks.hpp).
 #include "dem/io/vtk.hpp"
 #include "dem/sim/simulation.hpp"
 
@@ -13,8 +13,6 @@ namespace clamdem {
 /// them to the two .pvd series.
 void write_vtk(const dem::Simulation& s, const std::filesystem::path& dir, int frame, dem::io::PvdSeries& pp,
                dem::io::PvdSeries& pb);
-/// breaks.csv: one row per broken bond (time, ids, position, mode, type, region, stresses).
-void write_breaks(const dem::Simulation& s, const std::filesystem::path& file);
 /// h:mm:ss.
 std::string hms(double seconds);
 

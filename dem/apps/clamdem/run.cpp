@@ -6,6 +6,7 @@
 #include "output.hpp"
 
 #include "dem/io/atomic_file.hpp"
+#include "dem/io/breaks.hpp"
 #include "dem/io/config.hpp"
 #include "dem/io/csv.hpp"
 #include "dem/io/json.hpp"
@@ -144,7 +145,7 @@ int cmd_run(int argc, char** argv)
     sim.check_finite();
     series.flush();
     sim.write_checkpoint(dir / "checkpoint.bin");
-    write_breaks(sim, dir / "breaks.csv");
+    io::write_breaks(sim, dir / "breaks.csv");
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const Energies e = sim.energies();
     io::Json j = io::Json::object();

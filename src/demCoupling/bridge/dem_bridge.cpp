@@ -3,6 +3,7 @@
 
 #include "surface_load_map.hpp"
 
+#include "dem/io/breaks.hpp"
 #include "dem/io/config.hpp"
 #include "dem/io/csv.hpp"
 #include "dem/io/frames.hpp"
@@ -432,21 +433,7 @@ void DemBridge::write_output(const std::string& tag)
         dem::io::write_vtp(dir / "vtk" / name, dem::io::bond_frame(s));
         m.pvd_bonds->add(s.time(), fs::path("vtk") / name);
     }
-    {
-        const fs::path tmp = dir / "breaks.csv.tmp";
-        {
-            std::ofstream b(tmp);
-            b.precision(17);
-            b << "time_s,id_a,id_b,x_m,y_m,z_m,mode,bond_type,region,sigma_Pa,tau_Pa\n";
-            for (const auto& e : s.break_events())
-                b << e.time << ',' << e.id_a << ',' << e.id_b << ',' << e.position.x() << ',' << e.position.y()
-                  << ',' << e.position.z() << ',' << (e.mode == dem::BreakMode::tension ? "tension" : "shear")
-                  << ',' << s.bond_types[e.bond_type].name << ',' << e.region << ',' << e.sigma << ',' << e.tau
-                  << '\n';
-            if (!b) throw std::runtime_error("cannot write " + tmp.string());
-        }
-        fs::rename(tmp, dir / "breaks.csv");
-    }
+    dem::io::write_breaks(s, dir / "breaks.csv");
 }
 
 void DemBridge::write_checkpoint(const std::string& file) const
