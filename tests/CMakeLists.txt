@@ -67,3 +67,12 @@ add_test(NAME clamdem.calibration.dropChain
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/calibration_drop_quick.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(clamdem.calibration.dropChain PROPERTIES TIMEOUT 900)
+
+# --- jet case tests ---
+# Stagnation check: a 5 MPa round water jet on a rigid plate at 2 nozzle
+# diameters (axisymmetric, demPimpleFoam without coupling): plate-centre
+# pressure / inlet total pressure = 1.00 +- 0.03; about 1 min on 2 cores.
+add_test(NAME openfoam.jetPlate.stagnation
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/run_jetPlate.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(openfoam.jetPlate.stagnation PROPERTIES TIMEOUT 300)

@@ -1,7 +1,8 @@
 #!/bin/bash
-# clamfoam integration test: tutorials/demPimpleFoam/clamJet in quick mode,
-# a short window (11 fluid steps of 1.8 us, 24 DEM substeps each), coupled
-# through the clam surface.
+# clamfoam integration test: tutorials/demPimpleFoam/clamJet in quick mode
+# (level-3 mesh, the builder's coarse dual-layer clam), a short window
+# (11 fluid steps of 3.675 us, 49 DEM substeps each), coupled through the
+# clam surface.
 #
 # Usage: tests/openfoam/run_clamJet.sh
 #
@@ -12,7 +13,8 @@
 #   - the mapping to particles conserves the patch force and moment:
 #     forceDefect, momentDefect <= 1e-12 every step (relative to the load
 #     scale sum|F_f|, see src/demCoupling/bridge/surface_load_map.hpp);
-#   - every step is 24 DEM substeps (the log says so), and the DEM output is
+#   - every step is the Allrun's number of DEM substeps (49 x 7.5e-8 s at
+#     5 MPa on the quick mesh; the log says so), and the DEM output is
 #     written at every write time (particles.pvd entries, checkpoints);
 #   - serial vs 2 ranks: the total clam force of every step agrees within
 #     1e-6 relative (to the largest |F| of the run), the holder reaction
@@ -24,7 +26,7 @@ cd "${0%/*}" || exit
 here=$(pwd -P)
 repo=$(cd ../.. && pwd -P)
 case=$repo/tutorials/demPimpleFoam/clamJet
-endTime=2e-5
+nSteps=11
 parallelTol=1e-6
 restartTol=1e-9
 defectTol=1e-12
@@ -47,6 +49,12 @@ copyCase "$run/mesh"
 (cd "$run/mesh" && ./Allrun --quick --stage mesh) > "$run/mesh.log" 2>&1 \
     || { tail -n 20 "$run/mesh.log"; fail "meshing (see $run/mesh.log)"; }
 grep "Allrun: mesh:" "$run/mesh.log"
+# The fluid step and its DEM substeps, from the Allrun's parameters
+read -r deltaT nSub demDt < <(awk '$1 == "deltaT" { sub(";", "", $2); print $2, $4, $8 }' \
+    "$run/mesh/system/caseParameters")
+[ -n "${demDt:-}" ] || fail "no deltaT in $run/mesh/system/caseParameters"
+endTime=$(awk -v n="$nSteps" -v dt="$deltaT" 'BEGIN { printf "%.9g", n * dt }')
+echo "run_clamJet: $nSteps steps of $deltaT s = $nSub DEM steps of $demDt s"
 
 for mode in serial parallel; do
     cp -r "$run/mesh" "$run/$mode"
@@ -70,12 +78,13 @@ for mode in serial parallel; do
               exit !(n > 0 && f <= tol && m <= tol) }' "$d/$loads") \
         || fail "$mode: mapping defect: $result (tolerance $defectTol)"
     echo "run_clamJet: $mode: $result"
-    nSub=$(grep -c "DEM 24 x 7.5e-08 s" "$d/log.demPimpleFoam")
-    [ "$nSub" -eq 11 ] || fail "$mode: $nSub of 11 steps report 24 DEM substeps of 7.5e-08 s"
+    dtLog=$(awk -v t="$demDt" 'BEGIN { printf "%g", t }' | sed 's/e-0*\([0-9]\)/e-0\1/')
+    nOk=$(grep -c "DEM $nSub x $dtLog s" "$d/log.demPimpleFoam")
+    [ "$nOk" -eq "$nSteps" ] || fail "$mode: $nOk of $nSteps steps report $nSub DEM substeps of $dtLog s"
     nPvd=$(grep -c "<DataSet" "$d/dem/particles.pvd")
     nChk=$(ls "$d/dem/checkpoints" | wc -l)
-    [ "$nPvd" -eq 12 ] && [ "$nChk" -eq 12 ] \
-        || fail "$mode: $nPvd particles.pvd entries and $nChk checkpoints, expected 12 (t = 0 and 11 writes)"
+    [ "$nPvd" -eq $(( nSteps + 1 )) ] && [ "$nChk" -eq $(( nSteps + 1 )) ] \
+        || fail "$mode: $nPvd particles.pvd entries and $nChk checkpoints, expected $(( nSteps + 1 )) (t = 0 and $nSteps writes)"
 done
 
 compare() {  # compare <file> <first col> <last col> <tol> <what>
