@@ -40,6 +40,7 @@
 #include "dem/io/svg_plot.hpp"
 #include "dem/study/diagnosis.hpp"
 #include "dem/study/distributions.hpp"
+#include "dem/study/strength_refinement.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -254,15 +255,6 @@ int cmd_diagnose(int argc, char** argv)
     // within a quarter of its standard error of the last simulated one; at
     // most 5 new run sets, 12 for a measurement effect, which costs none), and
     // the diagnosis is redone with its secant at that strength.
-    struct Sample {
-        double s;
-        Eigen::VectorXd D;  // standardised change of the fitted records
-        std::vector<study::Observables> m;
-    };
-    const Eigen::MatrixXd Qj = p ? Eigen::MatrixXd(Eigen::HouseholderQR<Eigen::MatrixXd>(J).householderQ() *
-                                                   Eigen::MatrixXd::Identity(J.rows(), J.cols()))
-                                 : Eigen::MatrixXd(J.rows(), 0);
-    auto perp = [&](const Eigen::VectorXd& v) { return Qj.cols() ? Eigen::VectorXd(v - Qj * (Qj.transpose() * v)) : v; };
     std::string refined;
     double s_final = 0, se_local = 0;
     std::vector<study::Observables> m_final;
@@ -275,100 +267,23 @@ int cmd_diagnose(int argc, char** argv)
     }
     if (lead_k < cc.size()) {
         const effects::Effect& e = *cands[lead_k];
-        std::vector<Sample> smp = {{0, Eigen::VectorXd::Zero(r.size()), base},
-                                   {e.reference_strength, cc[lead_k].signature * e.reference_strength, pred[1 + p + lead_k]}};
-        const Eigen::VectorXd rp0 = perp(r);
-        // Quadratic (or linear with two samples) interpolation through the 3 samples nearest s.
-        auto model_at = [&](double sv, Eigen::VectorXd* slope) {
-            std::vector<const Sample*> near;
-            for (const auto& q : smp) near.push_back(&q);
-            std::sort(near.begin(), near.end(), [&](const Sample* x, const Sample* y) { return std::abs(x->s - sv) < std::abs(y->s - sv); });
-            if (near.size() > 3) near.resize(3);
-            Eigen::VectorXd v = Eigen::VectorXd::Zero(r.size()), dv = Eigen::VectorXd::Zero(r.size());
-            for (std::size_t a = 0; a < near.size(); ++a) {
-                double L = 1, dL = 0;
-                for (std::size_t b = 0; b < near.size(); ++b) {
-                    if (b == a) continue;
-                    const double den = near[a]->s - near[b]->s;
-                    double prod = 1 / den;
-                    for (std::size_t c2 = 0; c2 < near.size(); ++c2)
-                        if (c2 != a && c2 != b) prod *= (sv - near[c2]->s) / (near[a]->s - near[c2]->s);
-                    dL += prod;
-                    L *= (sv - near[b]->s) / den;
-                }
-                v += L * near[a]->D;
-                dv += dL * near[a]->D;
-            }
-            if (slope) *slope = dv;
-            return v;
-        };
-        auto chi2_at = [&](double sv) { return (rp0 - perp(model_at(sv, nullptr))).squaredNorm(); };
-        // Standard error of s from the interpolant's slope at s, with the
-        // parameters refitted alongside.
-        auto se_at = [&](double sv) {
-            Eigen::VectorXd slope;
-            model_at(sv, &slope);
-            Eigen::MatrixXd A(J.rows(), J.cols() + 1);
-            A.leftCols(J.cols()) = J;
-            A.col(J.cols()) = slope;
-            const Eigen::MatrixXd AtA = A.transpose() * A;
-            return std::sqrt(std::max(0.0, AtA.inverse()(J.cols(), J.cols())));
-        };
-        auto add_sample = [&](double sv) {
-            for (const auto& x : smp)
-                if (std::abs(x.s - sv) <= 1e-9 * std::max(1.0, sv)) return;  // already simulated
-            Sample q;
-            q.s = sv;
-            q.m = study::predict(model, conds, {{"refine " + e.name, {{e.name, sv}}, {}}}, progress)[0];
-            q.D = standardised(data, conds, fit, u, &q.m, base);
-            smp.push_back(q);
-            ++refine_runs;
+        std::vector<study::StrengthSample> smp = {{0, Eigen::VectorXd::Zero(r.size())},
+                                                  {e.reference_strength, cc[lead_k].signature * e.reference_strength}};
+        std::vector<std::vector<study::Observables>> smp_m = {base, pred[1 + p + lead_k]};  // beside smp
+        auto simulate = [&](double sv) {
+            smp_m.push_back(study::predict(model, conds, {{"refine " + e.name, {{e.name, sv}}, {}}}, progress)[0]);
+            return standardised(data, conds, fit, u, &smp_m.back(), base);
         };
         // Measurement effects cost no simulation, so they may take more steps.
         const int max_iter = e.kind == effects::Kind::measurement ? 12 : 5;
-        double s_cur = std::clamp(d0.ranked.front().strength, 1e-6 * e.max_strength, e.max_strength);
-        for (int it = 0; it < max_iter; ++it) {
-            add_sample(s_cur);
-            // Minimise chi2(s) over [0, min(max, 4 x the largest sample)] by a scan and golden-section polish.
-            double hi_s = 0;
-            for (const auto& x : smp) hi_s = std::max(hi_s, x.s);
-            hi_s = std::min(e.max_strength, 4 * hi_s);
-            double best = s_cur, bestc = chi2_at(s_cur);
-            for (int i = 1; i <= 400; ++i) {
-                const double sv = hi_s * i / 400.0, c2 = chi2_at(sv);
-                if (c2 < bestc) {
-                    bestc = c2;
-                    best = sv;
-                }
-            }
-            double lo = std::max(0.0, best - hi_s / 400), up = std::min(hi_s, best + hi_s / 400);
-            for (int i = 0; i < 60; ++i) {
-                const double a1 = up - 0.618 * (up - lo), a2 = lo + 0.618 * (up - lo);
-                if (chi2_at(a1) < chi2_at(a2)) up = a2;
-                else lo = a1;
-            }
-            const double s_new = 0.5 * (lo + up);
-            // Converged when the new estimate lies within a quarter of its
-            // standard error (or 0.1 %) of the last simulated strength.
-            const double tol = std::max(1e-3 * s_new, 0.25 * se_at(s_new));
-            const bool done = std::abs(s_new - s_cur) <= tol;
-            s_cur = s_new;
-            if (done) break;
-        }
-        // The final strength must be a simulated sample.
-        const Sample* fin = nullptr;
-        const double tol = std::max(1e-3 * s_cur, 0.25 * se_at(s_cur));
-        for (const auto& q : smp)
-            if (q.s > 0 && std::abs(q.s - s_cur) <= tol && (!fin || std::abs(q.s - s_cur) < std::abs(fin->s - s_cur))) fin = &q;
-        if (!fin) {
-            add_sample(s_cur);
-            fin = &smp.back();
-        }
+        const study::StrengthRefinement fin =
+            study::refine_strength(r, J, smp, d0.ranked.front().strength, e.max_strength, max_iter, simulate);
+        refine_runs = fin.simulations;
         refined = e.name;
-        s_final = fin->s;
-        m_final = fin->m;
-        cc[lead_k].signature = fin->D / fin->s;
-        se_local = se_at(s_final);
+        s_final = fin.strength;
+        m_final = smp_m[fin.sample];
+        cc[lead_k].signature = smp[fin.sample].D / fin.strength;
+        se_local = fin.se;
     }
     const study::Diagnosis d = refined.empty() ? d0 : study::diagnose(r, J, pnames, cc, opt);
 
