@@ -370,7 +370,21 @@ int cmd_drop(int argc, char** argv)
     j["energy_J"]["bond_elastic_after"] = a.bond_elastic;
     j["energy_J"]["contact_elastic_after"] = a.contact_elastic;
     j["energy_J"]["gravity_work"] = b.gravity_potential - a.gravity_potential;
-    j["energy_J"]["dissipated"] = a.dissipated;
+    j["energy_J"]["dissipated"] = a.dissipated;  // the balance residual
+    // The engine's independent tally (simulation.hpp), over the drop:
+    j["energy_J"]["tally"]["normal_damping"] = a.dissipated_normal - b.dissipated_normal;
+    j["energy_J"]["tally"]["tangential_damping"] = a.dissipated_tangential - b.dissipated_tangential;
+    j["energy_J"]["tally"]["friction"] = a.dissipated_friction - b.dissipated_friction;
+    j["energy_J"]["tally"]["rolling"] = a.dissipated_rolling - b.dissipated_rolling;
+    j["energy_J"]["tally"]["bond_damping"] = a.dissipated_bond - b.dissipated_bond;
+    j["energy_J"]["tally"]["fracture"] = a.fracture - b.fracture;
+    j["energy_J"]["tally"]["total"] = a.dissipated_tally() - b.dissipated_tally();
+    {
+        const double e_in = b.kinetic_translational + b.kinetic_rotational + b.gravity_potential - a.gravity_potential;
+        const double out = a.kinetic_translational + a.kinetic_rotational + a.bond_elastic + a.contact_elastic
+                           - b.bond_elastic - b.contact_elastic + a.dissipated_tally() - b.dissipated_tally();
+        j["energy_J"]["budget_error_relative"] = e_in != 0.0 ? (out - e_in) / e_in : 0.0;
+    }
     j["wall_seconds"] = wall_s;
     io::write_json(dir / "summary.json", j);
     std::printf("clamdem drop: peak force raw %.4g N, measured %.4g N; impulse %.4g N s; contact %.3g ms; "

@@ -73,7 +73,9 @@ int cmd_run(int argc, char** argv)
               << sim.settings.time_step << " s (allowed " << tr.allowed << " s, " << tr.limiting << ")\n";
 
     std::vector<std::string> cols{"time_s", "kinetic_J", "rotational_J", "bond_elastic_J", "contact_elastic_J",
-                                  "gravity_potential_J", "work_in_J", "dissipated_J", "broken_bonds", "contacts"};
+                                  "gravity_potential_J", "work_in_J", "dissipated_J", "broken_bonds", "contacts",
+                                  "diss_normal_J", "diss_tangential_J", "diss_friction_J", "diss_rolling_J",
+                                  "diss_bond_J", "fracture_J"};
     const auto walls = sim.wall_names();
     for (const auto& w : walls)
         for (const char* c : {"_Fx_N", "_Fy_N", "_Fz_N", "_Tx_Nm", "_Ty_Nm", "_Tz_Nm"}) cols.push_back(w + c);
@@ -98,6 +100,12 @@ int cmd_run(int argc, char** argv)
         row[c++] = e.dissipated;
         row[c++] = static_cast<double>(sim.break_events().size());
         row[c++] = static_cast<double>(sim.contacts_in_touch());
+        row[c++] = e.dissipated_normal;
+        row[c++] = e.dissipated_tangential;
+        row[c++] = e.dissipated_friction;
+        row[c++] = e.dissipated_rolling;
+        row[c++] = e.dissipated_bond;
+        row[c++] = e.fracture;
         for (const auto& L : sim.wall_loads()) {
             for (int k = 0; k < 3; ++k) row[c++] = L.force[k];
             for (int k = 0; k < 3; ++k) row[c++] = L.torque[k];
@@ -169,6 +177,8 @@ int cmd_run(int argc, char** argv)
     en["rotational_J"] = e.kinetic_rotational;
     en["bond_elastic_J"] = e.bond_elastic;
     en["dissipated_J"] = e.dissipated;
+    en["dissipated_tally_J"] = e.dissipated_tally();
+    en["fracture_J"] = e.fracture;
     j["energies_final"] = en;
     j["wall_clock_s"] = wall_s;
     j["threads"] = omp_get_max_threads();

@@ -83,8 +83,15 @@ double parallel_bond_energy(double Fn, const Vec3& Fs, double Mt, const Vec3& Mb
 
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const std::vector<BondType>& types, double dt,
-                                  const ParallelBondOptions& opt)
+                                  const ParallelBondOptions& opt, std::vector<Vec3>* damp_force,
+                                  std::vector<Vec3>* damp_moment, std::vector<double>* energy_before)
 {
+    if (energy_before && energy_before->size() != bonds.size()) energy_before->resize(bonds.size(), 0.0);
+    const bool want_damp = damp_force && damp_moment;
+    if (want_damp) {
+        damp_force->resize(bonds.size());
+        damp_moment->resize(bonds.size());
+    }
     const long nb = static_cast<long>(bonds.size());
     // Inverse strengths per type, without allocating (a few types in practice).
     constexpr std::size_t max_cached = 64;
@@ -153,6 +160,8 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             }
         }
         const BondStress st_ = stress_of(Fn, Fs.norm(), Mt, Mb.norm(), 1.0 / rb, is, it, opt.absolute_tension);
+        if (st_.utilisation >= 1.0 && energy_before)
+            (*energy_before)[k] = parallel_bond_energy(bonds.Fn[k], bonds.Fs[k], bonds.Mt[k], bonds.Mb[k], rb, t);
         bonds.utilisation[k] = st_.utilisation;
         bonds.Fn[k] = Fn;
         bonds.Fs[k] = Fs;
@@ -175,10 +184,19 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             const double ms = p.mass[ia] * p.mass[ib] / (p.mass[ia] + p.mass[ib]);
             const double ins = p.inertia[ia] * p.inertia[ib] / (p.inertia[ia] + p.inertia[ib]);
             const double z2 = 2.0 * t.damping_ratio;
-            F += -z2 * std::sqrt(ms * t.normal_stiffness * A) * vn * n
-                 - z2 * std::sqrt(ms * t.shear_stiffness * A) * vs;
-            M += -z2 * std::sqrt(ins * t.shear_stiffness * J) * wt * n
-                 - z2 * std::sqrt(ins * t.normal_stiffness * I) * wb;
+            const Vec3 Fd = -z2 * std::sqrt(ms * t.normal_stiffness * A) * vn * n
+                            - z2 * std::sqrt(ms * t.shear_stiffness * A) * vs;
+            const Vec3 Md = -z2 * std::sqrt(ins * t.shear_stiffness * J) * wt * n
+                            - z2 * std::sqrt(ins * t.normal_stiffness * I) * wb;
+            F += Fd;
+            M += Md;
+            if (want_damp) {
+                (*damp_force)[k] = Fd;
+                (*damp_moment)[k] = Md;
+            }
+        } else if (want_damp) {
+            (*damp_force)[k].setZero();
+            (*damp_moment)[k].setZero();
         }
         bonds.force_b[k] = F;
         bonds.torque_b[k] = (-lb * n).cross(F) + M;

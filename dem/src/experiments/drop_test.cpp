@@ -251,6 +251,9 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
         return mv / m;
     };
     r.v_before = com_vz();
+    // The energy budget of the report needs the tally (the clam is released
+    // above the plate, so nothing is dissipated before this).
+    sim.settings.dissipation_tally = true;
     r.energy_before = sim.energies();
     const double dt = sim.settings.time_step;
     // Compliant plate: its contact half-kicks bracket each particle step, and

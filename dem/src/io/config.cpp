@@ -252,7 +252,8 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     }
     {
         const Ctx o = top.has("output") ? top.child("output") : Ctx(fname, root["output"] = YAML::Node(YAML::NodeType::Map), "output");
-        o.keys({"directory", "vtk_interval", "csv_interval", "checkpoint_interval"});
+        o.keys({"directory", "vtk_interval", "csv_interval", "checkpoint_interval", "dissipation_tally"});
+        sim.settings.dissipation_tally = o.get_bool("dissipation_tally", false);
         const std::string dir = o.has("directory") ? o.child("directory").str() : "results";
         if (!o.has("directory")) o.node()["directory"] = dir;
         rs.output_dir = base / dir;

@@ -150,6 +150,12 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const
         o.vec(w.force);
         o.vec(w.torque);
     }
+    // Optional trailing block (older files end before it): the dissipation tally.
+    o.s.write("TALLY", 5);
+    o.put<std::uint64_t>(n_tally + 6);
+    for (double v : tally_) o.put(v);
+    for (double v : tally_power_) o.put(v);
+    o.put(tally_spring_);
     io::write_file_atomic(file, o.s.str());
 }
 
@@ -272,6 +278,21 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     for (auto& w : wall_loads_) {
         w.force = in.vec();
         w.torque = in.vec();
+    }
+    // A file without the block (older clamdem) restarts the tally at zero;
+    // its first step is then approximate.
+    for (double& v : tally_) v = 0.0;
+    for (double& v : tally_power_) v = 0.0;
+    tally_spring_ = 0.0;
+    char tag[5];
+    if (in.s.read(tag, 5) && std::memcmp(tag, "TALLY", 5) == 0) {
+        const auto nt = in.get<std::uint64_t>();
+        for (std::uint64_t c = 0; c < nt; ++c) {
+            const double v = in.get<double>();
+            if (c < static_cast<std::uint64_t>(n_tally)) tally_[c] = v;
+            else if (c < static_cast<std::uint64_t>(n_tally + 5)) tally_power_[c - n_tally] = v;
+            else if (c == static_cast<std::uint64_t>(n_tally + 5)) tally_spring_ = v;
+        }
     }
     for (auto& mesh : meshes) mesh.move_to(time_);
 }

@@ -110,6 +110,7 @@ void Simulation::initialise()
     const std::size_t nblocks = (n + block_ - 1) / block_;
     block_wall_.assign(nblocks * nw, WallLoad{});
     block_work_.assign(nblocks, 0.0);
+    block_tally_.assign(nblocks * 5, 0.0);
     wall_loads_.assign(nw, WallLoad{});
     initialised_ = true;
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
@@ -309,6 +310,11 @@ void Simulation::rebuild_lists()
     pair_ti_.resize(np);
     pair_tj_.resize(np);
     pair_cc_.resize(np);
+    pair_dn_.resize(np);
+    pair_es_.resize(np);
+    pair_ft_.resize(np);
+    pair_ftd_.resize(np);
+    pair_m_.resize(np);
     for (std::size_t k = 0; k < np; ++k) {
         const Index i = pairs_[k].i, j = pairs_[k].j;
         const auto& p = particles;
@@ -455,6 +461,7 @@ inline bool shares_vertex(const std::array<int, 3>& a, const std::array<int, 3>&
 
 void Simulation::compute_forces(bool kick)
 {
+    const bool tally = settings.dissipation_tally;
     ParticleStore& p = particles;
     const long np = static_cast<long>(pairs_.size());
     const double dt = settings.time_step;
@@ -482,6 +489,13 @@ void Simulation::compute_forces(bool kick)
         const Vec3 v_rel = p.v[i] - p.v[j] + (ai * p.omega[i] + aj * p.omega[j]).cross(n);
         const HertzMindlinResult hm = hertz_mindlin(pair_cc_[k], n, delta, v_rel, dt, pair_xi_[k]);
         pair_f_[k] = -hm.F_n * n + hm.F_t;
+        if (tally) {
+            pair_dn_[k] = hm.D_n;
+            pair_es_[k] = hm.E_s;
+            pair_ft_[k] = hm.F_t;
+            pair_ftd_[k] = hm.F_td;
+            pair_m_[k].setZero();
+        }
         const Vec3 tt = n.cross(hm.F_t);
         Vec3 ti = ai * tt, tj = aj * tt;
         if (roll) {
@@ -496,13 +510,24 @@ void Simulation::compute_forces(bool kick)
                                             pair_mr_[k]);
                 ti += M;
                 tj -= M;
+                if (tally) pair_m_[k] = M;
             }
         }
         pair_ti_[k] = ti;
         pair_tj_[k] = tj;
     }
 
-    const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options);
+    bool bond_damping = false;
+    for (const BondType& bt : bond_types) bond_damping = bond_damping || bt.damping_ratio > 0.0;
+    bond_damping = bond_damping && tally;  // the dashpot parts are wanted for the tally only
+    if (!bond_damping) {
+        bond_fd_.clear();
+        bond_md_.clear();
+    }
+    const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options,
+                                                      bond_damping ? &bond_fd_ : nullptr,
+                                                      bond_damping ? &bond_md_ : nullptr,
+                                                      tally ? &bond_u_before_ : nullptr);
 
     const std::size_t n = p.size();
     const std::size_t npl = planes.size(), nw = npl + meshes.size();
@@ -517,8 +542,32 @@ void Simulation::compute_forces(bool kick)
         WallLoad* bw = nw ? &block_wall_[blk * nw] : nullptr;
         for (std::size_t w = 0; w < nw; ++w) bw[w] = WallLoad{};
         double work = 0.0;
+        // Wall contacts: powers (normal, tangential, friction, rolling) and sum E_s.
+        double tal[5] = {0, 0, 0, 0, 0};
         const std::size_t i_end = std::min(n, (blk + 1) * block_);
         for (std::size_t i = blk * block_; i < i_end; ++i) {
+            // Wall-contact tally terms, linear in (v_i, w_i) at the end of the
+            // step: normal D_n n.(v_i - u) -> An.v_i - cn; the tangential
+            // force F (F_t or F_td) at lever a: F.(v_i + a w_i x n - u) ->
+            // B.v_i + C.w_i - c; rolling -M.w_i.
+            bool wall_touch = false;
+            Vec3 An = Vec3::Zero(), Bt = Vec3::Zero(), Ct = Vec3::Zero(), Bd = Vec3::Zero(), Cd = Vec3::Zero(),
+                 Mr = Vec3::Zero();
+            double cn = 0, ct = 0, cd = 0, Es = 0;
+            auto wall_tally = [&](const HertzMindlinResult& hm, const Vec3& nrm, double ai, const Vec3& u,
+                                  const Vec3& M) {
+                wall_touch = true;
+                An += hm.D_n * nrm;
+                cn += hm.D_n * nrm.dot(u);
+                Bt += hm.F_t;
+                Ct += ai * nrm.cross(hm.F_t);
+                ct += hm.F_t.dot(u);
+                Bd += hm.F_td;
+                Cd += ai * nrm.cross(hm.F_td);
+                cd += hm.F_td.dot(u);
+                Mr += M;
+                Es += hm.E_s;
+            };
             Vec3 f = p.mass[i] * g + p.f_ext[i];
             Vec3 t = p.t_ext[i];
             for (int e = pgather_off_[i]; e < pgather_off_[i + 1]; ++e) {
@@ -571,6 +620,7 @@ void Simulation::compute_forces(bool kick)
                                      mr);
                 f += F;
                 t += ai * nrm.cross(hm.F_t) + M;
+                if (tally) wall_tally(hm, nrm, ai, pl.velocity, M);
                 const Vec3 cp = p.x[i] + ai * nrm;
                 bw[w].force -= F;
                 bw[w].torque += (cp - pt).cross(-F) - M;
@@ -678,6 +728,7 @@ void Simulation::compute_forces(bool kick)
                                          mc.mr[c]);
                     f += F;
                     t += ai * nrm.cross(hm.F_t) + M;
+                    if (tally) wall_tally(hm, nrm, ai, mw.velocity_at(cp, t_now), M);
                     L.force -= F;
                     L.torque += (cp - centre).cross(-F) - M;
                 }
@@ -689,8 +740,19 @@ void Simulation::compute_forces(bool kick)
                 p.omega[i] += (h * inv_inertia_[i]) * t;
                 work += (p.f_ext[i].dot(p.v[i]) + p.t_ext[i].dot(p.omega[i])) * h;
             }
+            if (wall_touch) {
+                const Vec3& vi = p.v[i];
+                const Vec3& wi = p.omega[i];
+                const double tang = -(Bd.dot(vi) + Cd.dot(wi) - cd);
+                tal[0] += An.dot(vi) - cn;
+                tal[1] += tang;
+                tal[2] += -(Bt.dot(vi) + Ct.dot(wi) - ct) - tang;
+                tal[3] += -Mr.dot(wi);
+                tal[4] += Es;
+            }
         }
         block_work_[blk] = work;
+        for (int c = 0; c < 5; ++c) block_tally_[blk * 5 + c] = tal[c];
     }
     for (std::size_t w = 0; w < nw; ++w) {
         WallLoad s;
@@ -702,7 +764,93 @@ void Simulation::compute_forces(bool kick)
     }
     if (kick)
         for (long blk = 0; blk < nblocks; ++blk) work_in_ += block_work_[blk];
+    if (tally) tally_step(kick);
     if (n_broke > 0) record_breaks();
+}
+
+void Simulation::tally_step(bool kick)
+{
+    // Powers at the on-step velocities: walls (from the gather), pairs, bonds.
+    double power[5] = {0, 0, 0, 0, 0};  // normal, tangential, friction, rolling, bond; W
+    double state = 0;                   // sum of the spring energies E_s of this evaluation, J
+    const std::size_t nblocks = block_tally_.size() / 5;
+    for (std::size_t blk = 0; blk < nblocks; ++blk) {
+        for (int c = 0; c < 4; ++c) power[c] += block_tally_[blk * 5 + c];
+        state += block_tally_[blk * 5 + 4];
+    }
+    tally_pairs_and_bonds(power, state);
+    // Trapezoid over the on-step powers: W += dt/2 (P_{n-1} + P_n), so that the
+    // tally at t_n is the work applied up to t_n to O(dt^2) (velocity Verlet
+    // applies F_n as two half-kicks, dt F_n.v_n in all).
+    const double h = 0.5 * settings.time_step;
+    if (kick) {
+        for (int c = 0; c < 5; ++c) tally_[c] += h * (tally_power_[c] + power[c]);
+        tally_[t_friction] -= state - tally_spring_;  // the spring energy taken up counts against slip
+    }
+    for (int c = 0; c < 5; ++c) tally_power_[c] = power[c];
+    tally_spring_ = state;
+}
+
+void Simulation::tally_pairs_and_bonds(double* power, double& state)
+{
+    const ParticleStore& p = particles;
+    const long np = static_cast<long>(pairs_.size());
+    const long npb = (np + static_cast<long>(pair_block_) - 1) / static_cast<long>(pair_block_);
+    const long nb = static_cast<long>(bond_fd_.size() == bonds.size() ? bonds.size() : 0);
+    const long nbb = (nb + static_cast<long>(pair_block_) - 1) / static_cast<long>(pair_block_);
+    if (pblock_tally_.size() < static_cast<std::size_t>(5 * npb + nbb)) pblock_tally_.resize(5 * npb + nbb);
+    // Pairs: the relative velocity of i's contact point to j's at the end of
+    // the step, with the geometry of the force evaluation (x is unchanged).
+#pragma omp parallel for schedule(static)
+    for (long blk = 0; blk < npb; ++blk) {
+        double tal[5] = {0, 0, 0, 0, 0};
+        const long k_end = std::min(np, (blk + 1) * static_cast<long>(pair_block_));
+        for (long k = blk * static_cast<long>(pair_block_); k < k_end; ++k) {
+            if (!pair_touch_[k]) continue;
+            const Index i = pairs_[k].i, j = pairs_[k].j;
+            const Vec3 d = p.x[j] - p.x[i];
+            const double dist = d.norm();
+            const double delta = p.radius[i] + p.radius[j] - dist;
+            const Vec3 nn = d * (1.0 / dist);
+            const double ai = p.radius[i] - 0.5 * delta, aj = p.radius[j] - 0.5 * delta;
+            const Vec3 v_rel = p.v[i] - p.v[j] + (ai * p.omega[i] + aj * p.omega[j]).cross(nn);
+            const double vn = v_rel.dot(nn);
+            const Vec3 vt = v_rel - vn * nn;
+            const double tang = -pair_ftd_[k].dot(vt);
+            tal[0] += pair_dn_[k] * vn;
+            tal[1] += tang;
+            tal[2] += -pair_ft_[k].dot(vt) - tang;
+            tal[3] += -pair_m_[k].dot(p.omega[i] - p.omega[j]);
+            tal[4] += pair_es_[k];
+        }
+        for (int c = 0; c < 5; ++c) pblock_tally_[blk * 5 + c] = tal[c];
+    }
+    for (long blk = 0; blk < npb; ++blk) {
+        for (int c = 0; c < 4; ++c) power[c] += pblock_tally_[blk * 5 + c];
+        state += pblock_tally_[blk * 5 + 4];
+    }
+    // Bond dashpots: -(F_d . v + M_d . w), v and w as in parallel_bond.hpp.
+    if (nb == 0) return;
+    double* bt = pblock_tally_.data() + 5 * npb;
+#pragma omp parallel for schedule(static)
+    for (long blk = 0; blk < nbb; ++blk) {
+        double sum = 0.0;
+        const long k_end = std::min(nb, (blk + 1) * static_cast<long>(pair_block_));
+        for (long k = blk * static_cast<long>(pair_block_); k < k_end; ++k) {
+            if (bonds.broken[k]) continue;
+            const Index ia = bonds.a[k], ib = bonds.b[k];
+            const Vec3 d = p.x[ib] - p.x[ia];
+            const double L = d.norm();
+            const Vec3 nn = d * (1.0 / L);
+            const double la = L * p.radius[ia] / (p.radius[ia] + p.radius[ib]);
+            const double lb = L - la;
+            const Vec3 v = p.v[ib] + p.omega[ib].cross(-lb * nn) - p.v[ia] - p.omega[ia].cross(la * nn);
+            const Vec3 w = p.omega[ib] - p.omega[ia];
+            sum += -(bond_fd_[k].dot(v) + bond_md_[k].dot(w));
+        }
+        bt[blk] = sum;
+    }
+    for (long blk = 0; blk < nbb; ++blk) power[4] += bt[blk];
 }
 
 void Simulation::record_breaks()
@@ -725,6 +873,12 @@ void Simulation::record_breaks()
         e.sigma = s.sigma;
         e.tau = s.tau;
         events_.push_back(e);
+        // The bond acted over the first half of the step it broke in: it
+        // releases the mean of its energies before and in that step.
+        if (settings.dissipation_tally)
+            tally_[t_fracture] += 0.5 * (bond_u_before_[k] + parallel_bond_energy(bonds.Fn[k], bonds.Fs[k], bonds.Mt[k],
+                                                                              bonds.Mb[k], bonds.radius[k],
+                                                                              bond_types[bonds.type[k]]));
         ++particles.broken_bonds[a];
         ++particles.broken_bonds[b];
     }
@@ -876,6 +1030,12 @@ Energies Simulation::energies() const
                                                    bonds.radius[k], bond_types[bonds.type[k]]);
     e.work_in = work_in_;
     e.dissipated = mech0_ + work_in_ - e.mechanical();
+    e.dissipated_normal = tally_[t_normal];
+    e.dissipated_tangential = tally_[t_tangential];
+    e.dissipated_friction = tally_[t_friction];
+    e.dissipated_rolling = tally_[t_rolling];
+    e.dissipated_bond = tally_[t_bond];
+    e.fracture = tally_[t_fracture];
     return e;
 }
 

@@ -54,14 +54,26 @@ TEST_CASE("Drop test: impulse equals m v (1 + e_eff) and the momentum balance", 
     double J = 0;
     for (double f : r.force) J += f * r.force_dt;
     CHECK(J == Approx(r.impulse).epsilon(1e-9));
-    // Energy: kinetic before = kinetic after + stored + dissipated - gravity work.
+    // Energy budget with the engine's independent tally of dissipation and
+    // fracture (not the residual): kinetic before + gravity work = kinetic
+    // after + stored + dissipated + fracture, within 2%.
     const auto& b = r.energy_before;
     const auto& a = r.energy_after;
-    const double before = b.kinetic_translational + b.kinetic_rotational;
-    const double after = a.kinetic_translational + a.kinetic_rotational + a.bond_elastic + a.contact_elastic +
-                         a.dissipated - (b.gravity_potential - a.gravity_potential);
+    const double before = b.kinetic_translational + b.kinetic_rotational + (b.gravity_potential - a.gravity_potential);
+    const double stored = a.bond_elastic + a.contact_elastic - b.bond_elastic - b.contact_elastic;
+    const double tally = a.dissipated_tally() - b.dissipated_tally();
+    const double after = a.kinetic_translational + a.kinetic_rotational + stored + tally;
+    INFO("before " << before << " J; kinetic after " << a.kinetic_translational + a.kinetic_rotational
+                   << " stored " << stored << " normal " << a.dissipated_normal << " tangential "
+                   << a.dissipated_tangential << " friction " << a.dissipated_friction << " rolling "
+                   << a.dissipated_rolling << " bond " << a.dissipated_bond << " fracture " << a.fracture
+                   << " residual " << a.dissipated - b.dissipated << "; bond " << b.bond_elastic << " -> "
+                   << a.bond_elastic << ", contact " << b.contact_elastic << " -> " << a.contact_elastic);
     CHECK(after == Approx(before).epsilon(0.02));
-    CHECK(a.dissipated > 0);
+    CHECK(tally > 0.1 * before);  // the impact does dissipate: the check is not empty
+    CHECK(a.dissipated_normal > 0);
+    // The tally and the balance residual agree.
+    CHECK(tally == Approx(a.dissipated - b.dissipated).epsilon(0.02 * before / tally));
 }
 
 TEST_CASE("Drop test: the peak force converges as the time step is halved", "[drop]")

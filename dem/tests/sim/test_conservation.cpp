@@ -184,6 +184,7 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     auto make = [] {
         Simulation s = gas(64, 0.5, 0.5, true, 9, true);
         s.bond_types[0].normal_strength = s.bond_types[0].shear_strength = 5e5;
+        s.settings.dissipation_tally = true;
         return s;
     };
     const auto file = std::filesystem::temp_directory_path() / "clamdem_test_checkpoint.bin";
@@ -205,6 +206,13 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     CHECK(same);
     CHECK(full.break_events().size() == rest.break_events().size());
     CHECK(full.energies().dissipated == rest.energies().dissipated);
+    // The dissipation tally continues to the bit as well (checkpoint trailing block).
+    const Energies ef = full.energies(), er = rest.energies();
+    CHECK(ef.dissipated_tally() > 0);
+    CHECK(ef.dissipated_normal == er.dissipated_normal);
+    CHECK(ef.dissipated_friction == er.dissipated_friction);
+    CHECK(ef.fracture == er.fracture);
+    CHECK(ef.dissipated_tally() == er.dissipated_tally());
     std::filesystem::remove(file);
 }
 

@@ -70,9 +70,17 @@ struct ParallelBondOptions {
 /// Returns the number of bonds that broke in this call. Thread-parallel;
 /// every bond is computed independently, so results do not depend on the
 /// thread count.
+/// With `damp_force` and `damp_moment` (both or neither), the dashpot force
+/// F_d and moment M_d on b of every intact bond are written there (zero for
+/// undamped types; the vectors are resized to the bond count), for the
+/// dissipation tally of the simulation. With `energy_before`, a bond that
+/// breaks in this call gets there its elastic energy in the state before the
+/// call (resized to the bond count; other entries are left as they are).
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const std::vector<BondType>& types, double dt,
-                                  const ParallelBondOptions& opt);
+                                  const ParallelBondOptions& opt, std::vector<Vec3>* damp_force = nullptr,
+                                  std::vector<Vec3>* damp_moment = nullptr,
+                                  std::vector<double>* energy_before = nullptr);
 
 /// Stresses of one bond state (for output and tests).
 struct BondStress {

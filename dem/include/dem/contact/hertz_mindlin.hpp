@@ -20,6 +20,16 @@
 /// torque_i = a_i n x F_t and torque_j = a_j n x F_t, and total angular
 /// momentum is conserved exactly (a_i + a_j = d).
 /// gamma_n and gamma_t come from the restitution (contact/restitution.hpp).
+/// Dissipation (returned for the engine's tally, sim/simulation.hpp):
+///   the normal dashpot part actually applied, D_n = F_n - k_n delta^{3/2}
+///   (so that with the clamp F_n = 0 it is -k_n delta^{3/2});
+///   the tangential dashpot F_td = -gamma_t sqrt(S_t m*) delta^1/4 v_t while
+///   the contact sticks; while it slides, F_t = mu_s F_n is the whole force
+///   and F_td = 0 (the tangential work then counts as Coulomb slip);
+///   the spring energy E_s = S_t/2 |xi_new|^2, J; the Coulomb slip loss is
+///   the work of -S_t xi minus the change of E_s (the reset of (3) changes
+///   the spring energy, and so do the change of S_t with the overlap and
+///   the reset of xi when a contact opens).
 ///
 /// References: Tsuji, Tanaka & Ishida (1992) Powder Technol. 71, 239;
 /// the EDEM theory reference guide (Hertz-Mindlin no slip).
@@ -67,6 +77,9 @@ struct HertzMindlinResult {
     Vec3 F_t;          ///< tangential force on i
     double F_n = 0;    ///< normal force magnitude (>= 0), pushes i along -n
     double S_n = 0;    ///< tangent normal stiffness dF_n/d(delta) of the elastic part
+    double D_n = 0;    ///< dashpot part of F_n as applied: F_n - k_n delta^{3/2}, N
+    Vec3 F_td;         ///< tangential dashpot force on i, -c_t delta^1/4 v_t (0 while sliding), N
+    double E_s = 0;    ///< spring energy S_t/2 |xi_new|^2, J
 };
 
 /// Evaluates Eq. (1)-(3) for one contact and updates its history xi.
@@ -82,8 +95,10 @@ inline HertzMindlinResult hertz_mindlin(const ContactCoeffs& cc, const Vec3& n, 
     const double q_d = std::sqrt(sqrt_d);  // delta^1/4
     r.S_n = cc.s_n * sqrt_d;
     const double vn = v_rel.dot(n);  // > 0: approaching
-    const double fn = cc.k_n * delta * sqrt_d + cc.c_n * q_d * vn;
+    const double fe = cc.k_n * delta * sqrt_d;
+    const double fn = fe + cc.c_n * q_d * vn;
     r.F_n = fn > 0.0 ? fn : 0.0;
+    r.D_n = r.F_n - fe;
 
     const Vec3 vt = v_rel - vn * n;
     // Keep the spring in the current tangent plane, with its length.
@@ -97,13 +112,16 @@ inline HertzMindlinResult hertz_mindlin(const ContactCoeffs& cc, const Vec3& n, 
     xi += vt * dt;
     const double S_t = cc.s_t * sqrt_d;
     const double c_t = cc.c_t * q_d;
+    r.F_td = -c_t * vt;
     r.F_t = -S_t * xi - c_t * vt;
     const double ft2 = r.F_t.squaredNorm();
     const double limit = cc.mu_s * r.F_n;
     if (ft2 > limit * limit) {
         r.F_t *= limit / std::sqrt(ft2);
         xi = -(r.F_t + c_t * vt) / S_t;
+        r.F_td.setZero();
     }
+    r.E_s = 0.5 * S_t * xi.squaredNorm();
     return r;
 }
 

@@ -30,7 +30,10 @@
 ///   time: {step [req] s, end [req] s, safety_factor: 0.5, allow_unsafe: false}
 ///   neighbour: {skin: 0 (-> 0.1 r_max) m}
 ///   output: {directory: results, vtk_interval: 0 (-> end/50) s, csv_interval: 0 (-> end/1000) s,
-///            checkpoint_interval: 0 (off) s}
+///            checkpoint_interval: 0 (off) s,
+///            dissipation_tally: false   sum the dissipated work per step
+///                                       (series.csv diss_*_J, fracture_J; zero
+///                                       when off; sim/simulation.hpp)}
 ///   threads: 0 (OpenMP default)
 #include "dem/sim/simulation.hpp"
 

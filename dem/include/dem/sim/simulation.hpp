@@ -26,6 +26,43 @@
 /// (contact_coeffs()) are cached per pair when the neighbour list is built;
 /// the contact elastic energy is evaluated by energies(), not every step.
 ///
+/// Dissipation tally (Energies::dissipated_*, fracture; only with
+/// settings.dissipation_tally, which is off by default). The work of the
+/// non-conservative parts of the loads is summed every step from the forces
+/// actually applied, independently of the energy balance. Velocity Verlet
+/// applies the load F_n of step n (evaluated at x_n with the half-step
+/// velocities v_{n-1/2}) as two half-kicks, so its exact discrete work is
+///   W_n = dt F_n . v_n,   v_n = (v_{n-1/2} + v_{n+1/2}) / 2,
+/// the on-step velocity after the second half-kick (the sum of the two
+/// half-kick works h F_n.(v_{n-1/2}+v_n)/2 + h F_n.(v_n+v_{n+1/2})/2). The
+/// tally therefore evaluates the dissipated powers P_n with the relative
+/// velocities at v_n, w_n (same contact geometry as the force), after the
+/// kick, and sums them by the trapezoid W += dt/2 (P_{n-1} + P_n), so that
+/// at t_n it holds the work applied up to t_n (the half-kick of F_n still to
+/// come is not counted yet) to O(dt^2):
+///   normal      P = D_n v.n             D_n: applied dashpot part of F_n
+///   tangential  P = -F_td . v_t         F_td: tangential dashpot force
+///   friction    P = -(F_t - F_td) . v_t, minus per step the change of the
+///                 total tangential spring energy E_s = sum S_t/2 |xi|^2
+///                 (Coulomb slip: the work of the spring part minus the
+///                 energy the springs took up; this also takes in the
+///                 change of S_t with the overlap and the spring energy
+///                 left when a contact opens; zero to O(dt^2) while
+///                 sticking elastically)
+///   rolling     P = -M . (w_i - w_j)    (the whole rolling torque; the
+///                 spring of a rolling law is not counted as stored)
+///   bond        P = -(F_d . v + M_d . w) bond dashpots (parallel_bond.hpp)
+///   fracture    the elastic energy parallel_bond_energy() that a broken bond
+///                 takes out of the stored energy: the mean of its energies in
+///                 the states before and in the step it broke in (it acted
+///                 over the first half-kick of that step only).
+/// Walls enter with their velocity at the contact point. Sums go over pairs
+/// in list order in fixed blocks of 2048 pairs (particles and walls: blocks
+/// of 256 particles; bonds: 2048 bonds), then over blocks in order, so the
+/// tally is bit-identical for any thread count; it reads the state only and
+/// does not change the trajectory. Budget: mech(0) + work_in = mech(t) +
+/// dissipated_tally() + O(dt^2).
+///
 /// Time-step guard (time_step_report()): the Rayleigh step
 ///   dt_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766)   (smallest r per material),
 /// the translational bond limit dt_b = 2 sqrt(m_i / sum_k max(S_n, S_t) A_k)
@@ -61,6 +98,11 @@ struct SimulationSettings {
     std::string rolling_law = "none";
     std::vector<std::pair<std::string, double>> rolling_coeffs;
     ParallelBondOptions bond_options;
+    /// Sum the dissipated work every step (Energies::dissipated_*, fracture;
+    /// see the file comment). Off by default: it costs a second pass over the
+    /// pairs and bonds (about 1.2-1.9x the step time of `clamdem bench`).
+    /// Switch it on before initialise(); the drop test does.
+    bool dissipation_tally = false;
     bool form_bonds = false;         ///< create bonds at bond_formation_time
     double bond_formation_time = 0;  ///< s
 };
@@ -82,10 +124,23 @@ struct Energies {
     double bond_elastic = 0, contact_elastic = 0;
     double gravity_potential = 0;  ///< -sum m g.x
     double work_in = 0;            ///< cumulative work of walls and external loads
-    double dissipated = 0;         ///< work_in + initial - current mechanical energy
+    double dissipated = 0;         ///< work_in + initial - current mechanical energy (the residual)
+    // The independent tally (see the file comment), cumulative, J:
+    double dissipated_normal = 0;      ///< normal contact dashpots
+    double dissipated_tangential = 0;  ///< tangential contact dashpots
+    double dissipated_friction = 0;    ///< Coulomb slip
+    double dissipated_rolling = 0;     ///< rolling resistance
+    double dissipated_bond = 0;        ///< bond dashpots
+    double fracture = 0;               ///< elastic energy released by broken bonds
     double mechanical() const
     {
         return kinetic_translational + kinetic_rotational + bond_elastic + contact_elastic + gravity_potential;
+    }
+    /// Sum of the tally: what left the mechanical energy by dissipation and fracture.
+    double dissipated_tally() const
+    {
+        return dissipated_normal + dissipated_tangential + dissipated_friction + dissipated_rolling + dissipated_bond
+               + fracture;
     }
 };
 
@@ -139,6 +194,10 @@ private:
     /// Evaluates all forces at the current state. With `kick`, the gather
     /// loop also applies the second half-kick of velocity Verlet.
     void compute_forces(bool kick);
+    /// Advances the dissipation tally by this evaluation (after the kick).
+    void tally_step(bool kick);
+    /// Adds the pair and bond dissipation powers (and the spring energies) of this evaluation.
+    void tally_pairs_and_bonds(double* power, double& state);
     void rebuild_lists();
     void index_bonds();  // sort bonds by id pair, build the gather lists
     void record_breaks();
@@ -187,6 +246,18 @@ private:
     std::vector<BreakEvent> events_;
     double work_in_ = 0;
     double mech0_ = 0;
+    // Dissipation tally: normal, tangential, friction, rolling, bond, fracture.
+    enum { t_normal, t_tangential, t_friction, t_rolling, t_bond, t_fracture, n_tally };
+    double tally_[n_tally] = {0, 0, 0, 0, 0, 0};
+    double tally_power_[5] = {0, 0, 0, 0, 0};  // powers of the last evaluation, W (t_normal..t_bond)
+    double tally_spring_ = 0;                  // total tangential spring energy of the last evaluation, J
+    static constexpr std::size_t pair_block_ = 2048;
+    std::vector<double> block_tally_;   // particle blocks x 5 (walls: 4 powers, sum E_s)
+    std::vector<double> pblock_tally_;  // pair blocks x 5, then bond blocks
+    std::vector<double> pair_dn_, pair_es_;  // per pair: D_n, spring energy E_s
+    std::vector<Vec3> pair_ft_, pair_ftd_, pair_m_; // per pair: F_t, dashpot F_td, rolling M on i
+    std::vector<Vec3> bond_fd_, bond_md_;         // per bond: dashpot force and moment on b
+    std::vector<double> bond_u_before_;           // per bond: energy before the step it broke in
     std::vector<Index> scratch_;
     std::vector<double> inv_mass_, inv_inertia_;  // set in initialise()
 };
