@@ -7,12 +7,13 @@
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 volScalarField rAU(1.0/UEqn.A());
 volScalarField alphaRAU("alphaRAU", alpha*rAU);
+surfaceScalarField alphaRAUf("alphaRAUf", fvc::interpolate(alphaRAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
     fvc::flux(HbyA)
-  + fvc::interpolate(alphaRAU)*fvc::ddtCorr(U, phi)
+  + alphaRAUf*fvc::ddtCorr(U, phi)
 );
 
 if (p.needReference())
@@ -33,7 +34,7 @@ while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(alphaf*fvc::interpolate(alphaRAU), p)
+        fvm::laplacian(alphaf*alphaRAUf, p)
      ==
         fvc::div(alphaf*phiHbyA) + fvc::ddt(alpha)
     );

@@ -32,8 +32,11 @@ Description
 
     It owns the DEM (clamfoam::DemBridge over dem::Simulation, replicated on
     every processor) and a run-time selected coupling mode
-    (demCouplingModel; \c surface for the intact clam). Once per fluid time
-    step, after the PIMPLE loop, update():
+    (demCouplingModel; \c surface for the intact clam, \c unresolved for
+    particles smaller than the cells). Once per fluid time step, before the
+    PIMPLE loop, prepare() lets the mode set up what the fluid equations need
+    of the particles (unresolved: void fraction and drag exchange fields;
+    modelA() tells the solver to use them). After the PIMPLE loop, update():
     - asks the mode for the fluid loads of the new fluid state; the mode
       sums them over all processors before mapping them to particles, so
       every processor advances the same DEM state;
