@@ -202,6 +202,15 @@ void write_outputs(const std::filesystem::path& dir, const clam::ClamModel& m, c
     j["packing"]["iterations"] = r.iterations.size();
     j["packing"]["closure_added"] = r.closure_added;
     j["packing"]["closure_gaps"] = r.closure_gaps;
+    j["closure"]["closed"] = r.closed;
+    j["closure"]["definition"] =
+        "no flesh particle's contact sphere can leave the outer surface along a straight line (its shortest way out "
+        "or one of the 26 lattice directions) without meeting a shell contact sphere";
+    j["closure"]["probe_radius_m"] = r.closure_probe;
+    j["closure"]["flesh_reachable"]["shortest_way"] = r.reachable_shortest;
+    j["closure"]["flesh_reachable"]["shortest_way_or_lattice"] = r.reachable_any;
+    j["closure"]["point_rays_reachable"]["shortest_way"] = r.reachable_point_shortest;
+    j["closure"]["point_rays_reachable"]["shortest_way_or_lattice"] = r.reachable_point_any;
     j["overlap"]["ratio"] = r.overlap_ratio;
     j["overlap"]["ratio_definition"] = "fraction of particles whose deepest overlap exceeds overlap_depth_limit of r_c";
     j["overlap"]["max_of_contact_radius"] = r.max_overlap;
@@ -238,7 +247,14 @@ int cmd_build(int argc, char** argv)
               << " flesh particles, " << rep.bonds_shell_shell + rep.bonds_shell_flesh + rep.bonds_flesh_flesh
               << " bonds, mass " << rep.mass * 1e3 << " g (measured " << s.measured_mass * 1e3 << " g), bulk density "
               << rep.bulk_density << " kg/m^3, overlap ratio " << 100 * rep.overlap_ratio << "%, "
-              << (rep.converged ? "converged" : "NOT converged") << ", " << rep.seconds << " s\n";
+              << (rep.converged ? "converged" : "NOT converged") << ", shell "
+              << (rep.closed ? "closed" : "NOT closed") << ", " << rep.seconds << " s\n";
+    if (!rep.closed)
+        std::cerr << "clamdem build: warning: the shell is not closed: " << rep.reachable_any
+                  << " flesh particles can leave along a straight line (shortest way or a lattice direction) without "
+                     "their contact sphere meeting a shell contact sphere (summary.json, closure). A shell "
+                     "thickness of at least 4 shell radii (two layers; "
+                  << 4 * s.shell_radius << " m here, " << s.shell_thickness << " m given) closes it.\n";
     return rep.converged ? 0 : 4;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cstdio>
 #include <cmath>
 #include <numeric>
@@ -526,8 +527,8 @@ ClamModel build_clam(const BuildSettings& s, BuildReport& rep, io::TriangleMesh&
         say(m.str());
     }
     rep.closure_gaps = open_lines(nullptr);
-    say("shell: closed with " + std::to_string(rep.closure_added) + " added particles, " +
-        std::to_string(rep.closure_gaps) + " gaps left");
+    say("shell: closure lines: " + std::to_string(rep.closure_added) + " particles added, " +
+        std::to_string(rep.closure_gaps) + " point lines through the band still open");
     for (std::size_t i = 0; i < P.x.size(); ++i) P.frozen[i] = 1;
 
     // Flesh: fill to the target bulk density, iterating as the paper does.
@@ -649,6 +650,31 @@ ClamModel build_clam(const BuildSettings& s, BuildReport& rep, io::TriangleMesh&
     em << phys;
     m.physics_yaml = std::string(em.c_str()) + "\n";
     count_bonds(m, rep.bonds_shell_shell, rep.bonds_shell_flesh, rep.bonds_flesh_flesh);
+
+    // Closure check: the ray test with the flesh contact sphere, and with points.
+    {
+        SurfaceDepth surf(outer_mesh);  // moved to the model frame with the particles
+        const std::vector<Vec3> dirs = lattice_directions();
+        rep.closure_probe = s.contact_radius_factor * rf;
+        // Flesh reachable by the shortest way, and by it or a lattice direction.
+        auto reachable = [&](double probe, std::size_t& shortest, std::size_t& any) {
+            const std::vector<Index> a = unshielded_flesh(m, surf, {}, probe);
+            const std::vector<Index> b = unshielded_flesh(m, surf, dirs, probe);
+            std::vector<Index> u;
+            std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(u));
+            shortest = a.size();
+            any = u.size();
+        };
+        reachable(rep.closure_probe, rep.reachable_shortest, rep.reachable_any);
+        reachable(0.0, rep.reachable_point_shortest, rep.reachable_point_any);
+        rep.closed = rep.reachable_any == 0;
+        std::ostringstream msg;
+        msg << "closure: " << (rep.closed ? "closed" : "NOT closed") << " to the flesh contact sphere (r_c "
+            << rep.closure_probe << " m): " << rep.reachable_shortest << " flesh particles reachable by the shortest way, "
+            << rep.reachable_any << " counting the 26 lattice directions; point rays reach " << rep.reachable_point_shortest
+            << " and " << rep.reachable_point_any << " of " << rep.flesh;
+        say(msg.str());
+    }
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return m;
 }
@@ -676,25 +702,39 @@ void count_bonds(const ClamModel& m, std::size_t& ss, std::size_t& sf, std::size
         });
 }
 
-std::vector<Index> unshielded_flesh(const ClamModel& m, const SurfaceDepth& outer, const std::vector<Vec3>& directions)
+std::vector<Vec3> lattice_directions()
 {
+    std::vector<Vec3> dirs;
+    for (int i = -1; i <= 1; ++i)
+        for (int j = -1; j <= 1; ++j)
+            for (int k = -1; k <= 1; ++k)
+                if (i || j || k) dirs.emplace_back(i, j, k);
+    return dirs;
+}
+
+std::vector<Index> unshielded_flesh(const ClamModel& m, const SurfaceDepth& outer, const std::vector<Vec3>& directions,
+                                    double probe)
+{
+    if (!(probe >= 0)) throw InputError("unshielded_flesh: the probe radius must be >= 0 m");
     std::vector<Vec3> shell;
-    std::vector<double> rad;
+    std::vector<double> reach;  // r_c + probe
     double rmax = 0;
     for (std::size_t i = 0; i < m.size(); ++i)
         if (m.material[i] == 0) {
             shell.push_back(m.x[i]);
-            rad.push_back(m.radius[i]);
-            rmax = std::max(rmax, m.radius[i]);
+            reach.push_back(m.contact_radius[i] + probe);
+            rmax = std::max(rmax, m.contact_radius[i] + probe);
         }
+    if (shell.empty()) rmax = 1e-3;
     const Vec3 blo = outer.lo() - Vec3::Constant(2 * rmax), bhi = outer.hi() + Vec3::Constant(2 * rmax);
     Cells cells;
     cells.setup(blo, bhi, 2 * rmax);
     cells.build(shell);
-    std::vector<Index> open;
-    for (std::size_t i = 0; i < m.size(); ++i) {
+    const long n = static_cast<long>(m.size());
+    std::vector<std::uint8_t> reached(m.size(), 0);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (long i = 0; i < n; ++i) {
         if (m.material[i] != 1) continue;
-        bool reached = false;
         std::vector<Vec3> own;
         if (directions.empty()) {
             // The shortest way out: towards the closest point of the surface.
@@ -706,7 +746,7 @@ std::vector<Index> unshielded_flesh(const ClamModel& m, const SurfaceDepth& oute
             const Vec3 d = d0.normalized();
             bool blocked = false;
             // March by h/2; every sphere the ray meets has its centre within
-            // r + h/4 < h of a sample, so the 27 cells around it hold it.
+            // reach + h/4 < h of a sample, so the 27 cells around it hold it.
             int outside = 0;
             for (double t = 0; !blocked; t += 0.5 * cells.h) {
                 const Vec3 p = m.x[i] + t * d;
@@ -715,7 +755,7 @@ std::vector<Index> unshielded_flesh(const ClamModel& m, const SurfaceDepth& oute
                     const Vec3 c = shell[j] - m.x[i];
                     const double along = c.dot(d);
                     if (along < 0) return;
-                    if ((c - along * d).squaredNorm() < rad[j] * rad[j]) blocked = true;
+                    if ((c - along * d).squaredNorm() < reach[j] * reach[j]) blocked = true;
                 });
                 // Shell centres lie inside the surface: a few samples
                 // outside it end the ray.
@@ -723,12 +763,14 @@ std::vector<Index> unshielded_flesh(const ClamModel& m, const SurfaceDepth& oute
                 if (outside > 3) break;
             }
             if (!blocked) {
-                reached = true;
+                reached[i] = 1;
                 break;
             }
         }
-        if (reached) open.push_back(static_cast<Index>(i));
     }
+    std::vector<Index> open;
+    for (std::size_t i = 0; i < m.size(); ++i)
+        if (reached[i]) open.push_back(static_cast<Index>(i));
     return open;
 }
 

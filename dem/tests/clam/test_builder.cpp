@@ -66,32 +66,54 @@ TEST_CASE("No flesh particle can be reached from outside without crossing the sh
 {
     const auto& c = test::small_clam();
     const clam::SurfaceDepth outer(c.outer);
-    // The shell's contact spheres are the layer (what the builder closes).
-    clam::ClamModel contact = c.model;
-    contact.radius = contact.contact_radius;
-    // The shortest way out (towards the closest surface point). The random
-    // two-layer shell is not closed everywhere (the builder reports the open
-    // closure lines as closure_gaps): the issue asks for none; we measure.
-    const auto shortest = clam::unshielded_flesh(contact, outer, {});
-    INFO(shortest.size() << " of " << c.report.flesh << " flesh particles reachable by the shortest way out");
-    CHECK(shortest.size() <= c.report.flesh / 20);
-    // Oblique rays (26 lattice directions): the random two-layer shell is not
-    // closed against all of them; record how many particles are exposed so a
-    // regression shows (see dem/README.md, clam builder limits).
-    std::vector<Vec3> dirs;
-    for (int i = -1; i <= 1; ++i)
-        for (int j = -1; j <= 1; ++j)
-            for (int k = -1; k <= 1; ++k)
-                if (i || j || k) dirs.emplace_back(i, j, k);
-    const auto oblique = clam::unshielded_flesh(contact, outer, dirs);
-    INFO(oblique.size() << " of " << c.report.flesh << " flesh particles reachable along some lattice direction");
-    CHECK(oblique.size() < c.report.flesh / 10);
-    // The test can fail: without the outer half of the shell, flesh is exposed.
-    clam::ClamModel thin = contact;
+    const double probe = test::small_clam_settings().contact_radius_factor * test::small_clam_settings().flesh_radius;
+    const std::vector<Vec3> dirs = clam::lattice_directions();
+    REQUIRE(dirs.size() == 26);
+    // Closure: no flesh particle's contact sphere can leave along its
+    // shortest way out or any of the 26 lattice directions without meeting a
+    // shell contact sphere; the builder's report says the same.
+    const auto shortest = clam::unshielded_flesh(c.model, outer, {}, probe);
+    const auto oblique = clam::unshielded_flesh(c.model, outer, dirs, probe);
+    INFO(shortest.size() << " and " << oblique.size() << " of " << c.report.flesh << " flesh particles reachable");
+    CHECK(shortest.empty());
+    CHECK(oblique.empty());
+    CHECK(c.report.closed);
+    CHECK(c.report.reachable_any == 0);
+    CHECK(c.report.closure_probe == Approx(probe).epsilon(1e-12));
+    // Point rays (probe 0) are stricter; a random two-layer shell lets a
+    // few through (dem/README.md, "Closure of the shell"). Measured, so a
+    // regression shows: the report agrees with a direct count.
+    const auto point_shortest = clam::unshielded_flesh(c.model, outer, {}, 0.0);
+    const auto point_oblique = clam::unshielded_flesh(c.model, outer, dirs, 0.0);
+    INFO(point_shortest.size() << " and " << point_oblique.size() << " flesh particles reachable by point rays");
+    CHECK(point_shortest.size() == c.report.reachable_point_shortest);
+    CHECK(point_shortest.size() <= c.report.flesh / 20);
+    CHECK(point_oblique.size() < c.report.flesh / 10);
+    // A larger probe is blocked at least as often: the counts fall with it.
+    CHECK(clam::unshielded_flesh(c.model, outer, dirs, 0.5 * probe).size() <= point_oblique.size());
+    // The test can fail: without the outer half of the shell, flesh
+    // particles get out even with their contact sphere as the probe.
+    clam::ClamModel thin = c.model;
     for (std::size_t i = 0; i < thin.size(); ++i)
         if (thin.material[i] == 0 && outer.depth(thin.x[i]) < 0.5 * test::small_clam_settings().shell_thickness)
             thin.x[i] = Vec3(1, 1, 1);  // moved far away
-    CHECK(!clam::unshielded_flesh(thin, outer, {}).empty());
+    CHECK(!clam::unshielded_flesh(thin, outer, {}, probe).empty());
+    // A shell sphere directly in the way blocks a ray; one beside it by more
+    // than r_c + probe does not.
+    clam::ClamModel two;
+    two.material_names = {"shell", "flesh"};
+    two.id = {1, 2};
+    two.material = {1, 0};
+    two.region = {clam::flesh_region, 0};
+    two.surface = {0, 0};
+    two.x = {Vec3(0, 0, 0), Vec3(0, 0, 4e-3)};
+    two.radius = {0.4e-3, 0.6e-3};
+    two.contact_radius = {0.44e-3, 0.66e-3};
+    CHECK(clam::unshielded_flesh(two, outer, {Vec3(0, 0, 1)}, 0.0).empty());
+    two.x[1] = Vec3(0.70e-3, 0, 4e-3);  // 0.70 mm beside the ray: open to a point, shut to a 0.05 mm probe
+    CHECK(clam::unshielded_flesh(two, outer, {Vec3(0, 0, 1)}, 0.0).size() == 1);
+    CHECK(clam::unshielded_flesh(two, outer, {Vec3(0, 0, 1)}, 0.05e-3).empty());
+    CHECK_THROWS_AS(clam::unshielded_flesh(two, outer, {Vec3(0, 0, 1)}, -1.0), InputError);
 }
 
 TEST_CASE("The same seed gives the same clam; another seed another", "[clam]")

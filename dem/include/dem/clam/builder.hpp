@@ -23,6 +23,13 @@
 /// One layer of non-overlapping spheres cannot close a surface (equal disks
 /// cover at most 90.7% of a plane), so the default thickness T = 4 r_s holds
 /// two staggered layers. The shell is then frozen and the flesh packed.
+/// Closure check. The finished model is put through the ray test
+/// (unshielded_flesh) with the flesh contact sphere as the probe, along each
+/// flesh particle's shortest way out and the 26 lattice directions; the
+/// shell is `closed` when no flesh particle is reachable. Point rays (probe
+/// 0) are reported as well: with r_c = 1.1 r and overlaps below 1 % of r_c
+/// no random packing, and not even a perfect two-layer lattice, stops every
+/// point ray (dem/README.md, "Closure of the shell").
 /// Density control. The paper (2.3.1) takes "the ratio of the total mass of
 /// the filled particles to their bounding volume". The filled particles are
 /// the flesh particles and their bounding volume is the flesh region they
@@ -108,6 +115,14 @@ struct BuildReport {
     double overlap_ratio = 0, max_overlap = 0, mean_overlap = 0;  ///< max/mean of contact radius
     std::size_t closure_added = 0;                     ///< shell particles added to close gaps
     std::size_t closure_gaps = 0;                      ///< closure lines left open
+    /// The ray test on the finished model (unshielded_flesh), flesh particles
+    /// reachable by the shortest way out, and by it or one of the 26 lattice
+    /// directions: with the flesh contact sphere as the probe (closure) and
+    /// with point rays (the strict geometric test, for information).
+    double closure_probe = 0;                          ///< m, the flesh contact radius
+    std::size_t reachable_shortest = 0, reachable_any = 0;
+    std::size_t reachable_point_shortest = 0, reachable_point_any = 0;
+    bool closed = false;                               ///< reachable_any == 0
     bool converged = false;
     std::vector<BuildIteration> iterations;
     double seconds = 0;
@@ -130,12 +145,21 @@ std::string default_physics_yaml();
 /// (shell-shell, shell-flesh, flesh-flesh), as create_bonds() would bond them.
 void count_bonds(const ClamModel& m, std::size_t& ss, std::size_t& sf, std::size_t& ff);
 
-/// Flesh particles from which some straight ray in `directions` reaches the
-/// outside without passing through a shell sphere (of the model's radius).
-/// An empty `directions` means, per particle, the shortest way out: towards
-/// the closest point of the outer surface. An empty result means the shell
-/// layer is closed for those rays.
+/// Closure of the shell layer, the ray test. A flesh particle is reachable
+/// along the unit direction d when a sphere of radius `probe`, moved from the
+/// particle's centre x_f along d,
+///   x(t) = x_f + t d,  t >= 0,
+/// leaves the outer surface without meeting a shell contact sphere, i.e. no
+/// shell particle j has  |(x_j - x_f) - ((x_j - x_f).d) d| < r_c,j + probe
+/// with (x_j - x_f).d >= 0. Returned are the flesh particles reachable along
+/// at least one of `directions`; an empty `directions` means, per particle,
+/// the shortest way out (towards the closest point of the outer surface).
+/// probe = 0 is the strict point ray; probe = the flesh contact radius asks
+/// whether the flesh particle's own contact sphere can pass the shell.
 std::vector<Index> unshielded_flesh(const ClamModel& m, const SurfaceDepth& outer,
-                                    const std::vector<Vec3>& directions);
+                                    const std::vector<Vec3>& directions, double probe = 0.0);
+
+/// The 26 lattice directions (i, j, k) in {-1, 0, 1}^3 \ {0} of the ray test.
+std::vector<Vec3> lattice_directions();
 
 }  // namespace dem::clam
