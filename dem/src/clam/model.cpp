@@ -89,23 +89,12 @@ ClamModel read_model(const std::filesystem::path& dir_or_yaml)
         m.physics_yaml = std::string(em.c_str()) + "\n";
     }
     const std::filesystem::path pfile = m.directory / top.required("particles").str();
-    const auto rows = io::read_csv(pfile);
-    if (rows.empty()) throw InputError(pfile.string() + ": empty particle file");
-    std::map<std::string, std::size_t> col;
-    for (std::size_t k = 0; k < rows[0].size(); ++k) col[rows[0][k]] = k;
-    for (const char* need : {"id", "material", "x", "y", "z", "radius", "contact_radius", "region", "surface"})
-        if (!col.count(need)) throw InputError(pfile.string() + ":1: missing column '" + std::string(need) + "'");
+    const io::CsvRecords rows(pfile);
+    rows.require({"id", "material", "x", "y", "z", "radius", "contact_radius", "region", "surface"});
     std::map<std::string, int> mat_index;
-    for (std::size_t r = 1; r < rows.size(); ++r) {
-        const auto& row = rows[r];
-        auto num = [&](const char* name) {
-            try {
-                return std::stod(row.at(col.at(name)));
-            } catch (const std::exception&) {
-                throw InputError(pfile.string() + ":" + std::to_string(r + 1) + ": column '" + name + "' is not a number");
-            }
-        };
-        const std::string& mat = row.at(col.at("material"));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        auto num = [&](const char* name) { return rows.number(r, name); };
+        const std::string& mat = rows.text(r, "material");
         auto it = mat_index.find(mat);
         if (it == mat_index.end()) {
             it = mat_index.emplace(mat, static_cast<int>(m.material_names.size())).first;
@@ -119,8 +108,7 @@ ClamModel read_model(const std::filesystem::path& dir_or_yaml)
         m.region.push_back(static_cast<int>(num("region")));
         m.surface.push_back(num("surface") != 0 ? 1 : 0);
         if (!(m.radius.back() > 0) || m.contact_radius.back() < m.radius.back())
-            throw InputError(pfile.string() + ":" + std::to_string(r + 1) +
-                             ": radius must be > 0 and contact_radius >= radius");
+            throw InputError(rows.where(r) + ": radius must be > 0 and contact_radius >= radius");
     }
     const auto count = static_cast<std::size_t>(top.required("count").integer(0, 1L << 40));
     if (count != m.size())

@@ -40,34 +40,24 @@ std::pair<int, int> read_pair(const Ctx& c, const MaterialTable& mats)
 
 void read_particles_file(const Ctx& c, const std::filesystem::path& file, double rc_factor, Simulation& sim)
 {
-    const auto rows = read_csv(file);
-    if (rows.empty()) c.fail("particle file " + file.string() + " is empty");
-    std::map<std::string, std::size_t> col;
-    for (std::size_t k = 0; k < rows[0].size(); ++k) col[rows[0][k]] = k;
+    const CsvRecords rows(file);
     for (const char* need : {"id", "material", "x", "y", "z", "radius"})
-        if (!col.count(need)) c.fail("particle file " + file.string() + " has no column '" + need + "'");
-    for (std::size_t r = 1; r < rows.size(); ++r) {
-        const auto& row = rows[r];
-        auto num = [&](const char* name) {
-            try {
-                return std::stod(row.at(col.at(name)));
-            } catch (const std::exception&) {
-                throw InputError(file.string() + ":" + std::to_string(r + 1) + ": column '" + name + "' is not a number");
-            }
-        };
-        const std::string here = file.string() + ":" + std::to_string(r + 1);
-        const int mat = sim.materials.require(row.at(col.at("material")), here);
+        if (!rows.has(need)) c.fail("particle file " + file.string() + " has no column '" + need + "'");
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        auto num = [&](const char* name) { return rows.number(r, name); };
+        const std::string here = rows.where(r);
+        const int mat = sim.materials.require(rows.text(r, "material"), here);
         const double rad = num("radius");
-        if (!(rad > 0)) throw InputError(here + ": radius " + row.at(col.at("radius")) + " m is outside (0, inf)");
-        const double rc = col.count("contact_radius") ? num("contact_radius") : rc_factor * rad;
+        if (!(rad > 0)) throw InputError(here + ": radius " + rows.text(r, "radius") + " m is outside (0, inf)");
+        const double rc = rows.has("contact_radius") ? num("contact_radius") : rc_factor * rad;
         const Index i = sim.particles.add(static_cast<Id>(num("id")), mat, Vec3(num("x"), num("y"), num("z")), rad, rc);
-        if (col.count("vx")) sim.particles.v[i] = Vec3(num("vx"), num("vy"), num("vz"));
-        if (col.count("region")) sim.particles.region[i] = static_cast<int>(num("region"));
-        if (col.count("fixed")) sim.particles.fixed[i] = num("fixed") != 0.0;
-        if (col.count("body")) {
+        if (rows.has("vx")) sim.particles.v[i] = Vec3(num("vx"), num("vy"), num("vz"));
+        if (rows.has("region")) sim.particles.region[i] = static_cast<int>(num("region"));
+        if (rows.has("fixed")) sim.particles.fixed[i] = num("fixed") != 0.0;
+        if (rows.has("body")) {
             const double b = num("body");
             if (!(b >= 0 && b <= 1e9 && b == std::floor(b)))
-                throw InputError(here + ": column 'body' must be a whole number in [0, 1e9], got " + row.at(col.at("body")));
+                throw InputError(here + ": column 'body' must be a whole number in [0, 1e9], got " + rows.text(r, "body"));
             sim.particles.body[i] = static_cast<int>(b);
         }
     }

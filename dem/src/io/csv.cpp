@@ -234,10 +234,15 @@ void CsvSeries::flush() {
     buffer_.clear();
 }
 
-std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+namespace {
+
+// The rows of a CSV file with the line number of each (comments and blank
+// lines skipped); the first row is the header.
+std::vector<std::vector<std::string>> read_rows(const fs::path& path, std::vector<std::size_t>& lines) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path.string() + ": cannot open for reading");
     std::vector<std::vector<std::string>> rows;
+    lines.clear();
     std::string line;
     std::size_t lineno = 0;
     while (std::getline(in, line)) {
@@ -251,9 +256,24 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
                           " fields, the header has " + std::to_string(rows.front().size()));
         }
         rows.push_back(std::move(fields));
+        lines.push_back(lineno);
     }
     if (in.bad()) throw IoError(path.string() + ": read failed");
     return rows;
+}
+
+// A whole field as a double (a leading '+', nan and inf accepted).
+bool parse_number(std::string_view f, double& v) {
+    if (!f.empty() && f.front() == '+') f.remove_prefix(1);
+    const auto res = std::from_chars(f.data(), f.data() + f.size(), v);
+    return !f.empty() && res.ec == std::errc() && res.ptr == f.data() + f.size();
+}
+
+} // namespace
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+    std::vector<std::size_t> lines;
+    return read_rows(path, lines);
 }
 
 std::size_t CsvTable::column_index(std::string_view name) const {
@@ -274,43 +294,67 @@ std::vector<double> CsvTable::column(std::string_view name) const {
 }
 
 CsvTable read_csv_numeric(const fs::path& path) {
-    // Re-read line numbers: read_csv drops them, and errors must give them.
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(path.string() + ": cannot open for reading");
+    std::vector<std::size_t> lines;
+    std::vector<std::vector<std::string>> rows = read_rows(path, lines);
+    if (rows.empty()) throw IoError(path.string() + ": no header line");
     CsvTable t;
-    bool have_header = false;
-    std::string line;
-    std::size_t lineno = 0;
-    while (std::getline(in, line)) {
-        ++lineno;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        const std::size_t first = line.find_first_not_of(" \t");
-        if (first == std::string::npos || line[first] == '#') continue;
-        std::vector<std::string> fields = split_line(line, path, lineno);
-        if (!have_header) {
-            t.header = std::move(fields);
-            have_header = true;
-            continue;
-        }
-        if (fields.size() != t.header.size()) {
-            throw IoError(where(path, lineno) + "row has " + std::to_string(fields.size()) +
-                          " fields, the header has " + std::to_string(t.header.size()));
-        }
-        std::vector<double> r(fields.size());
-        for (std::size_t k = 0; k < fields.size(); ++k) {
-            std::string_view f = fields[k];
-            if (!f.empty() && f.front() == '+') f.remove_prefix(1);
-            const auto res = std::from_chars(f.data(), f.data() + f.size(), r[k]);
-            if (f.empty() || res.ec != std::errc() || res.ptr != f.data() + f.size()) {
-                throw IoError(where(path, lineno) + "column '" + t.header[k] + "': '" + fields[k] +
+    t.header = std::move(rows.front());
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        std::vector<double> v(rows[r].size());
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            if (!parse_number(rows[r][k], v[k])) {
+                throw IoError(where(path, lines[r]) + "column '" + t.header[k] + "': '" + rows[r][k] +
                               "' is not a number");
             }
         }
-        t.rows.push_back(std::move(r));
+        t.rows.push_back(std::move(v));
     }
-    if (in.bad()) throw IoError(path.string() + ": read failed");
-    if (!have_header) throw IoError(path.string() + ": no header line");
     return t;
+}
+
+CsvRecords::CsvRecords(const fs::path& path) : path_(path) {
+    rows_ = read_rows(path, lines_);
+    if (rows_.empty()) throw IoError(path.string() + ": no header line");
+    header_ = std::move(rows_.front());
+    rows_.erase(rows_.begin());
+    lines_.erase(lines_.begin());
+}
+
+bool CsvRecords::has(std::string_view column) const {
+    for (const auto& h : header_) {
+        if (h == column) return true;
+    }
+    return false;
+}
+
+std::size_t CsvRecords::index(std::string_view column) const {
+    for (std::size_t i = 0; i < header_.size(); ++i) {
+        if (header_[i] == column) return i;
+    }
+    std::string valid;
+    for (const auto& h : header_) valid += (valid.empty() ? "" : ", ") + h;
+    throw IoError(path_.string() + ": no column '" + std::string(column) + "'; columns are: " + valid);
+}
+
+void CsvRecords::require(std::initializer_list<std::string_view> columns) const {
+    for (std::string_view c : columns) index(c);
+}
+
+const std::string& CsvRecords::text(std::size_t row, std::string_view column) const {
+    return rows_.at(row)[index(column)];
+}
+
+double CsvRecords::number(std::size_t row, std::string_view column) const {
+    const std::string& f = text(row, column);
+    double v = 0;
+    if (!parse_number(f, v)) {
+        throw IoError(where(row) + ": column '" + std::string(column) + "': '" + f + "' is not a number");
+    }
+    return v;
+}
+
+std::string CsvRecords::where(std::size_t row) const {
+    return path_.string() + ":" + std::to_string(lines_.at(row));
 }
 
 } // namespace dem::io

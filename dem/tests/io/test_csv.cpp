@@ -175,3 +175,32 @@ TEST_CASE("read_csv handles comments, quotes and ragged rows", "[io]") {
     CHECK_THROWS_WITH(read_csv_numeric(p), Catch::Contains("no header"));
     CHECK_THROWS_WITH(read_csv(dir / "missing.csv"), Catch::Contains("missing.csv"));
 }
+
+TEST_CASE("CsvRecords reads named columns and names file, line and column in errors", "[io]") {
+    TempDir dir("csv");
+    const auto p = dir / "particles.csv";
+    spit(p, "# a particle file\n"
+            "id,material,x,radius\n"
+            "\n"
+            "1,shell,+1.5e-3,6e-4\n"
+            "# a comment between rows\n"
+            "2,flesh,nan,bad\n");
+    const CsvRecords r(p);
+    REQUIRE(r.size() == 2);
+    CHECK(r.has("material"));
+    CHECK_FALSE(r.has("vx"));
+    CHECK(r.text(0, "material") == "shell");
+    CHECK(r.number(0, "id") == 1.0);
+    CHECK(r.number(0, "x") == 1.5e-3);
+    CHECK(std::isnan(r.number(1, "x")));
+    // Line numbers count the comments and blank lines.
+    CHECK(r.where(0) == p.string() + ":4");
+    CHECK(r.where(1) == p.string() + ":6");
+    CHECK_THAT(error_of([&] { r.number(1, "radius"); }),
+               Catch::StartsWith(p.string() + ":6:") && Catch::Contains("column 'radius'") && Catch::Contains("'bad'"));
+    CHECK_THAT(error_of([&] { r.require({"id", "y"}); }),
+               Catch::Contains("no column 'y'") && Catch::Contains("id, material, x, radius"));
+    CHECK_NOTHROW(r.require({"id", "material"}));
+    spit(p, "# nothing\n");
+    CHECK_THROWS_WITH(CsvRecords(p), Catch::Contains("no header"));
+}

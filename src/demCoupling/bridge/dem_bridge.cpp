@@ -68,24 +68,11 @@ std::map<dem::Id, int> read_surface_flags(const fs::path& model_dir)
 {
     const fs::path csv = fs::is_directory(model_dir) ? model_dir / "particles.csv" : model_dir;
     if (!fs::exists(csv)) throw std::runtime_error("clam model: no particle file " + csv.string());
-    const auto rows = dem::io::read_csv(csv);
-    if (rows.empty()) throw std::runtime_error("clam model: " + csv.string() + " is empty");
-    std::size_t cid = rows[0].size(), csurf = rows[0].size();
-    for (std::size_t k = 0; k < rows[0].size(); ++k) {
-        if (rows[0][k] == "id") cid = k;
-        if (rows[0][k] == "surface") csurf = k;
-    }
-    if (cid == rows[0].size() || csurf == rows[0].size())
-        throw std::runtime_error("clam model: " + csv.string()
-                                 + " needs the columns 'id' and 'surface' (dem/include/dem/clam/model.hpp)");
+    const dem::io::CsvRecords rows(csv);
+    rows.require({"id", "surface"});
     std::map<dem::Id, int> flags;
-    for (std::size_t r = 1; r < rows.size(); ++r) {
-        try {
-            flags[static_cast<dem::Id>(std::stoull(rows[r][cid]))] = std::stoi(rows[r][csurf]);
-        } catch (const std::exception&) {
-            throw std::runtime_error(csv.string() + ":" + std::to_string(r + 1) + ": bad id or surface value");
-        }
-    }
+    for (std::size_t r = 0; r < rows.size(); ++r)
+        flags[static_cast<dem::Id>(rows.number(r, "id"))] = rows.number(r, "surface") != 0 ? 1 : 0;
     return flags;
 }
 

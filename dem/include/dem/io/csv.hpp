@@ -86,4 +86,29 @@ struct CsvTable {
 /// number gives an IoError naming the file, line and column.
 CsvTable read_csv_numeric(const std::filesystem::path& path);
 
+/// A CSV file (read_csv's format) read by column name, with its fields kept
+/// as text, for files that mix names and numbers (particle files). Every
+/// error names the file, the line and the column.
+class CsvRecords {
+public:
+    /// Reads the file; IoError if it cannot be read or has no header line.
+    explicit CsvRecords(const std::filesystem::path& path);
+    std::size_t size() const { return rows_.size(); }  ///< data rows
+    bool has(std::string_view column) const;
+    /// IoError naming the first of `columns` that the header lacks.
+    void require(std::initializer_list<std::string_view> columns) const;
+    const std::string& text(std::size_t row, std::string_view column) const;
+    /// The field as a number (nan and inf accepted), else IoError.
+    double number(std::size_t row, std::string_view column) const;
+    /// "file:line" of a data row, for messages.
+    std::string where(std::size_t row) const;
+
+private:
+    std::size_t index(std::string_view column) const;
+    std::filesystem::path path_;
+    std::vector<std::string> header_;
+    std::vector<std::vector<std::string>> rows_;
+    std::vector<std::size_t> lines_;
+};
+
 } // namespace dem::io
