@@ -5,7 +5,9 @@
 #   - the peak plate force (regression value, 2 %);
 #   - energy accounting: dissipated energy >= 0 and below the initial
 #     kinetic energy of the fall (0.5 m v^2 of the slab);
-#   - ParaView series and checkpoint written.
+#   - ParaView series and checkpoint written;
+#   - `clamdem run --check`: the allowed step (0.5 x the rotational bond
+#     limit) and exit 3 for a step above it.
 cd "${0%/*}" || exit 1
 repo=$(cd ../.. && pwd -P)
 # shellcheck source=../../etc/bashrc
@@ -14,6 +16,14 @@ run=$PWD/run/slab
 rm -rf "$run" && mkdir -p "$run"
 cp "$repo/tutorials/clamdem/dualLayerSlabDrop/case.yaml" "$run/" || exit 1
 clamdem run "$run/case.yaml" --end 5.0e-5 --output "$run/quick" > "$run/log" 2>&1 || { cat "$run/log"; echo "FAIL: clamdem run"; exit 1; }
+# --check prints the time-step limits without running: the allowed step is
+# 0.5 x the rotational shell-flesh bond limit (exact for the stored slab), and
+# a step above it exits 3.
+clamdem run "$run/case.yaml" --check > "$run/log.check" 2>&1 || { cat "$run/log.check"; echo "FAIL: clamdem run --check"; exit 1; }
+allowed=$(sed -n 's/^ *allowed = .* = \([-0-9.eE+]*\) s$/\1/p' "$run/log.check")
+sed 's/step: 5.0e-8/step: 2.0e-7/' "$run/case.yaml" > "$run/case_big_step.yaml"
+clamdem run "$run/case_big_step.yaml" --check > "$run/log.check_big" 2>&1
+rc_big=$?
 s=$run/quick/summary.json
 num() { sed -n "s/^ *\"$1\": \([-0-9.eE+]*\),*$/\1/p" "$s" | head -1; }
 fail=0
@@ -26,6 +36,9 @@ check() {  # check NAME GOT EXPECTED REL_TOL
 }
 check particles "$(num particles)" 788 0
 check bonds "$(num bonds)" 2044 0
+check allowed_time_step_s "$allowed" 9.26163e-08 1e-5
+grep -q "rotational bond limit .*set by bond type 'shell-flesh'" "$run/log.check" && echo "ok   the rotational shell-flesh bond limit sets the step" || { echo "FAIL --check does not name the limit"; fail=1; }
+[ "$rc_big" -eq 3 ] && grep -q "REFUSED" "$run/log.check_big" && echo "ok   --check refuses 2e-7 s (exit 3)" || { echo "FAIL --check with 2e-7 s: exit $rc_big"; fail=1; }
 check peak_wall_force_N "$(num peak_wall_force_N)" 483.42 0.02
 diss=$(num dissipated_J)
 # 788 particles: 200 shell (r 0.6 mm) + 588 flesh (r 0.4 mm) at 5.05 m/s.

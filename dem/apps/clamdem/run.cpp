@@ -26,13 +26,42 @@ namespace {
 
 using namespace dem;
 
+// --check: the time-step limits of the case as it starts (bonds formed at
+// t = 0 included), without running it.
+int check_time_step(Simulation& sim)
+{
+    // Start with a step the guard accepts (the report does not depend on
+    // it), so that a too-large one is reported rather than refused.
+    const double dt = sim.settings.time_step;
+    sim.settings.time_step = 1e-300;
+    sim.initialise();
+    sim.settings.time_step = dt;
+    const TimeStepReport r = sim.time_step_report();
+    auto line = [](const char* name, const TimeStepLimit& l) {
+        std::cout << "  " << name << l.value << " s";
+        if (!l.set_by.empty()) std::cout << ", set by " << l.set_by;
+        std::cout << "\n";
+    };
+    std::cout << "clamdem run --check: " << sim.particles.size() << " particles, " << sim.bonds.size()
+              << " bonds at t = " << sim.time() << " s\n";
+    line("Rayleigh time step        ", r.rayleigh);
+    line("translational bond limit  ", r.bond_translational);
+    line("rotational bond limit     ", r.bond_rotational);
+    std::cout << "  allowed = " << r.safety_factor << " x " << r.limiting << " = " << r.allowed << " s\n"
+              << "  time.step = " << dt << " s: " << (dt <= r.allowed ? "allowed" : "REFUSED (too large)") << "\n";
+    return dt <= r.allowed ? 0 : 3;
+}
+
 }  // namespace
 
 int cmd_run(int argc, char** argv)
 {
     if (argc < 2 || !std::strcmp(argv[1], "--help")) {
-        std::cerr << "usage: clamdem run CASE.yaml [--restart CHECKPOINT] [--end T] [--output DIR]\n"
+        std::cerr << "usage: clamdem run CASE.yaml [--restart CHECKPOINT] [--end T] [--output DIR] [--check]\n"
                      "Runs the case; results go to its output.directory (default: results/ beside it).\n"
+                     "  --check         print the time-step limits (Rayleigh, bond translational and\n"
+                     "                  rotational, what sets each) and the allowed step, then stop;\n"
+                     "                  exit 0 if time.step is allowed, 3 if not\n"
                      "  --restart FILE  continue from a checkpoint (e.g. results/checkpoint.bin)\n"
                      "  --end T         stop at time T [s] instead of time.end (quick runs)\n"
                      "  --output DIR    write the results to DIR instead of output.directory\n"
@@ -42,8 +71,10 @@ int cmd_run(int argc, char** argv)
     const std::filesystem::path case_file = argv[1];
     std::filesystem::path restart, output;
     double end_override = 0;
+    bool check = false;
     for (int a = 2; a < argc; ++a) {
-        if (!std::strcmp(argv[a], "--restart") && a + 1 < argc) restart = argv[++a];
+        if (!std::strcmp(argv[a], "--check")) check = true;
+        else if (!std::strcmp(argv[a], "--restart") && a + 1 < argc) restart = argv[++a];
         else if (!std::strcmp(argv[a], "--output") && a + 1 < argc) output = argv[++a];
         else if (!std::strcmp(argv[a], "--end") && a + 1 < argc) {
             char* endp = nullptr;
@@ -62,6 +93,7 @@ int cmd_run(int argc, char** argv)
     if (end_override > 0) rs.end_time = end_override;
     if (!output.empty()) rs.output_dir = output;
     if (rs.threads > 0) omp_set_num_threads(rs.threads);
+    if (check) return check_time_step(sim);
     const auto wall0 = std::chrono::steady_clock::now();
     sim.initialise();
     if (!restart.empty()) sim.read_checkpoint(restart);
