@@ -3,7 +3,8 @@
 # command line, on the coarse clam of tutorials/clamdem/clamModel
 # (clam_quick.yaml) dropped from 130 cm (clamDrop/drop_quick.yaml).
 #   build: converged, flesh bulk density 580 kg/m^3 +- 2 %, overlap ratio
-#          < 0.5 %, all three bond types present, files written;
+#          < 0.5 %, all three bond types present, the closure report (this
+#          one-layer shell is not closed, and the build warns), files written;
 #   drop:  impulse = momentum change + gravity impulse (1e-3), impulse =
 #          m v0 (1 + e_eff) (2 %), v0 = sqrt(2 g h), a measured peak below
 #          the raw peak, result files written.
@@ -18,20 +19,15 @@ sed 's|^model: .*|model: model_quick|' "$repo/tutorials/clamdem/clamDrop/drop_qu
 clamdem build "$run/clam_quick.yaml" > "$run/log.build" 2>&1 || { cat "$run/log.build"; echo "FAIL: clamdem build"; exit 1; }
 clamdem drop "$run/drop.yaml" > "$run/log.drop" 2>&1 || { cat "$run/log.drop"; echo "FAIL: clamdem drop"; exit 1; }
 fail=0
-num() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),*$/\1/p" "$1" | head -1; }
-check() {  # check NAME GOT EXPECTED REL_TOL
-    if awk -v g="$2" -v e="$3" -v t="$4" 'BEGIN{d=g-e; if(d<0)d=-d; exit !(g!="" && d<=t*(e<0?-e:e))}'; then
-        echo "ok   $1 = $2 (expected $3 +- $4 rel)"
-    else
-        echo "FAIL $1 = $2 (expected $3 +- $4 rel)"; fail=1
-    fi
-}
-below() {  # below NAME GOT LIMIT
-    if awk -v g="$2" -v l="$3" 'BEGIN{exit !(g!="" && g<l)}'; then echo "ok   $1 = $2 < $3"; else echo "FAIL $1 = $2 (must be < $3)"; fail=1; fi
-}
+# shellcheck source=checks.sh
+. "$repo/tests/clamdem/checks.sh" || exit 1
 b=$run/model_quick/summary.json
 grep -q '"converged": true' "$b" && echo "ok   build converged" || { echo "FAIL build not converged"; fail=1; }
 check bulk_density "$(num "$b" bulk_density_kg_m3)" 580 0.02
+# The quick clam's shell (3 shell radii, one layer) is not closed: the build
+# says so in summary.json and warns (dem/README.md, "Closure of the shell").
+grep -q '"closed": false' "$b" && grep -q "warning: the shell is not closed" "$run/log.build" \
+    && echo "ok   closure reported: not closed, with a warning" || { echo "FAIL closure report or warning missing"; fail=1; }
 below overlap_ratio "$(num "$b" ratio)" 0.005
 for t in shell-shell shell-flesh flesh-flesh; do
     below "no $t bonds is wrong: -count" "-$(num "$b" "$t")" 0

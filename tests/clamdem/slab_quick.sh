@@ -25,22 +25,16 @@ sed 's/step: 5.0e-8/step: 2.0e-7/' "$run/case.yaml" > "$run/case_big_step.yaml"
 clamdem run "$run/case_big_step.yaml" --check > "$run/log.check_big" 2>&1
 rc_big=$?
 s=$run/quick/summary.json
-num() { sed -n "s/^ *\"$1\": \([-0-9.eE+]*\),*$/\1/p" "$s" | head -1; }
 fail=0
-check() {  # check NAME GOT EXPECTED REL_TOL
-    if awk -v g="$2" -v e="$3" -v t="$4" 'BEGIN{d=g-e; if(d<0)d=-d; exit !(d<=t*(e<0?-e:e))}'; then
-        echo "ok   $1 = $2 (expected $3 +- $4 rel)"
-    else
-        echo "FAIL $1 = $2 (expected $3 +- $4 rel)"; fail=1
-    fi
-}
-check particles "$(num particles)" 788 0
-check bonds "$(num bonds)" 2044 0
+# shellcheck source=checks.sh
+. "$repo/tests/clamdem/checks.sh" || exit 1
+check particles "$(num "$s" particles)" 788 0
+check bonds "$(num "$s" bonds)" 2044 0
 check allowed_time_step_s "$allowed" 9.26163e-08 1e-5
 grep -q "rotational bond limit .*set by bond type 'shell-flesh'" "$run/log.check" && echo "ok   the rotational shell-flesh bond limit sets the step" || { echo "FAIL --check does not name the limit"; fail=1; }
 [ "$rc_big" -eq 3 ] && grep -q "REFUSED" "$run/log.check_big" && echo "ok   --check refuses 2e-7 s (exit 3)" || { echo "FAIL --check with 2e-7 s: exit $rc_big"; fail=1; }
-check peak_wall_force_N "$(num peak_wall_force_N)" 483.42 0.02
-diss=$(num dissipated_J)
+check peak_wall_force_N "$(num "$s" peak_wall_force_N)" 483.42 0.02
+diss=$(num "$s" dissipated_J)
 # 788 particles: 200 shell (r 0.6 mm) + 588 flesh (r 0.4 mm) at 5.05 m/s.
 ke0=$(awk 'BEGIN{pi=3.141592653589793; m=200*2600*4/3*pi*0.6e-3^3+588*1050*4/3*pi*0.4e-3^3; print 0.5*m*5.05^2}')
 if awk -v d="$diss" -v k="$ke0" 'BEGIN{exit !(d>=0 && d<k)}'; then echo "ok   dissipated $diss J in [0, $ke0)"; else echo "FAIL dissipated $diss J not in [0, $ke0)"; fail=1; fi
