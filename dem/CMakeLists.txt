@@ -29,6 +29,11 @@ target_compile_options(clamdem PRIVATE ${CLAMDEM_WARNINGS})
 # Bit-reproducible physics: no fused multiply-add contraction differences
 # between code paths, no fast-math.
 target_compile_options(clamdem PUBLIC -ffp-contract=off)
+# No errno from sqrt and no FP-exception flags to preserve: neither changes a
+# value (IEEE results are the same), and both let the compiler turn the
+# branch-free kernels into vector code (a sqrt that may set errno, or a
+# select whose arms may raise a flag, is a branch).
+target_compile_options(clamdem PRIVATE -fno-math-errno -fno-trapping-math)
 # Calls inside the shared library bind locally (no PLT), so the force kernels
 # inline across functions.
 target_compile_options(clamdem PRIVATE -fno-semantic-interposition)
