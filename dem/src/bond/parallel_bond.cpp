@@ -12,12 +12,11 @@ namespace {
 // cos x and sin x by series, exact to double precision for x^2 < 1e-4
 // (|x| < 1e-2; the first omitted terms are below 1e-24 relative). Branch
 // free, so it vectorises; the caller uses libm where x^2 >= 1e-4.
-inline bool cos_sin_series(double x, double& c, double& s)
+inline void cos_sin_series(double x, double& c, double& s)
 {
     const double x2 = x * x;
     c = 1.0 - x2 * (1.0 / 2) * (1.0 - x2 * (1.0 / 12) * (1.0 - x2 * (1.0 / 30) * (1.0 - x2 * (1.0 / 56))));
     s = x * (1.0 - x2 * (1.0 / 6) * (1.0 - x2 * (1.0 / 20) * (1.0 - x2 * (1.0 / 42) * (1.0 - x2 * (1.0 / 72)))));
-    return x2 < 1e-4;
 }
 
 // Eq. 9-10 with the section factors written through 1/R_B:
