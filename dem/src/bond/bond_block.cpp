@@ -105,22 +105,16 @@ void increment_and_load_t(BondBlock& s, int m, const double* Fn0, const double* 
         const double ct = s.ct[j], st = s.st[j];
         // Rotate about n by the twist, then drop what lies along n.
         double fx, fy, fz, mx, my, mz;
-        {
-            const double ux = s.Fs[0][j], uy = s.Fs[1][j], uz = s.Fs[2][j];
+        auto twist = [&](const double (*u)[kBlock], double& rx, double& ry, double& rz) {
+            const double ux = u[0][j], uy = u[1][j], uz = u[2][j];
             double cx, cy, cz;
             cross(nx, ny, nz, ux, uy, uz, cx, cy, cz);
-            fx = ct * ux + st * cx;
-            fy = ct * uy + st * cy;
-            fz = ct * uz + st * cz;
-        }
-        {
-            const double ux = s.Mb[0][j], uy = s.Mb[1][j], uz = s.Mb[2][j];
-            double cx, cy, cz;
-            cross(nx, ny, nz, ux, uy, uz, cx, cy, cz);
-            mx = ct * ux + st * cx;
-            my = ct * uy + st * cy;
-            mz = ct * uz + st * cz;
-        }
+            rx = ct * ux + st * cx;
+            ry = ct * uy + st * cy;
+            rz = ct * uz + st * cz;
+        };
+        twist(s.Fs, fx, fy, fz);
+        twist(s.Mb, mx, my, mz);
         const double fsn = dot(fx, fy, fz, nx, ny, nz);
         const double mbn = dot(mx, my, mz, nx, ny, nz);
         fx -= fsn * nx;

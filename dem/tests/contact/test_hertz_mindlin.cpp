@@ -22,11 +22,7 @@ Impact head_on(double e, double v0, bool edem = false)
     Simulation s;
     test::one_material(s, 2600, 1.5e9, 0.28, e, 0.0, 0.0);
     const double r = 0.6e-3;
-    s.particles.add(1, 0, Vec3(0, 0, 0), r, r);
-    s.particles.add(2, 0, Vec3(2 * r + 1e-9, 0, 0), r, r);
-    s.particles.v[0] = Vec3(v0, 0, 0);
-    s.particles.v[1] = Vec3(-v0, 0, 0);
-    s.settings.gravity = Vec3::Zero();
+    test::head_on_pair(s, r, v0);
     s.settings.time_step = 1e-9;
     s.settings.edem_damping = edem;
     s.initialise();

@@ -21,15 +21,10 @@ TEST_CASE("Tally: a damped Hertz head-on impact dissipates 1/2 m* v^2 (1 - e^2)"
     for (double e : {0.3, 0.6, 0.9}) {
         INFO("e = " << e);
         Simulation s;
-    s.settings.dissipation_tally = true;
         s.settings.dissipation_tally = true;
         test::one_material(s, 2600, 1.5e9, 0.28, e, 0.0, 0.0);
         const double r = 0.6e-3, v0 = 0.5;
-        s.particles.add(1, 0, Vec3(0, 0, 0), r, r);
-        s.particles.add(2, 0, Vec3(2 * r + 1e-9, 0, 0), r, r);
-        s.particles.v[0] = Vec3(v0, 0, 0);
-        s.particles.v[1] = Vec3(-v0, 0, 0);
-        s.settings.gravity = Vec3::Zero();
+        test::head_on_pair(s, r, v0);
         s.settings.time_step = 1e-9;
         s.initialise();
         bool touched = false;
@@ -61,15 +56,10 @@ TEST_CASE("Tally converges at second order in the time step", "[sim][dissipation
     // Impact error |W - (K0 - K1)| for dt and dt/2: the ratio is about 4.
     auto err = [](double dt) {
         Simulation s;
-    s.settings.dissipation_tally = true;
         s.settings.dissipation_tally = true;
         test::one_material(s, 2600, 1.5e9, 0.28, 0.5, 0.0, 0.0);
         const double r = 0.6e-3, v0 = 0.5;
-        s.particles.add(1, 0, Vec3(0, 0, 0), r, r);
-        s.particles.add(2, 0, Vec3(2 * r + 1e-9, 0, 0), r, r);
-        s.particles.v[0] = Vec3(v0, 0, 0);
-        s.particles.v[1] = Vec3(-v0, 0, 0);
-        s.settings.gravity = Vec3::Zero();
+        test::head_on_pair(s, r, v0);
         s.settings.time_step = dt;
         s.initialise();
         const double K0 = kinetic(s.energies());
@@ -173,6 +163,17 @@ Simulation shaken_cluster(double zeta, double strength, double e, double mu, dou
     return s;
 }
 
+// Runs s with step dt to t = 4e-4 s; E0 is its mechanical energy at the start.
+Energies run_shaken(Simulation& s, double dt, double& E0)
+{
+    s.settings.time_step = dt;
+    s.initialise();
+    E0 = s.energies().mechanical();
+    const int steps = static_cast<int>(std::lround(4e-4 / dt));
+    for (int k = 0; k < steps; ++k) s.step();
+    return s.energies();
+}
+
 }  // namespace
 
 TEST_CASE("Tally: bond dashpots dissipate what the mechanical energy loses", "[sim][dissipation]")
@@ -182,12 +183,8 @@ TEST_CASE("Tally: bond dashpots dissipate what the mechanical energy loses", "[s
     // of velocity Verlet for the vibrating bonds: a quarter for dt/2.
     auto run = [](double dt, double& rel) {
         Simulation s = shaken_cluster(0.2, 1e30, 1.0, 0.0, 0.2);
-        s.settings.time_step = dt;
-        s.initialise();
-        const double E0 = s.energies().mechanical();
-        const int steps = static_cast<int>(std::lround(4e-4 / dt));
-        for (int k = 0; k < steps; ++k) s.step();
-        const Energies e = s.energies();
+        double E0 = 0;
+        const Energies e = run_shaken(s, dt, E0);
         INFO("dt " << dt << " E0 " << E0 << " bond " << e.dissipated_bond << " residual " << e.dissipated);
         CHECK(e.dissipated_bond > 0.9 * E0);
         CHECK(e.dissipated_bond == Approx(e.dissipated_tally()).epsilon(1e-12));
@@ -208,12 +205,8 @@ TEST_CASE("Tally: broken bonds release their elastic energy as fracture", "[sim]
     // step it broke in, so the tally and the residual differ at O(dt^2).
     auto run = [](double dt, double& rel) {
         Simulation s = shaken_cluster(0.0, 2e5, 1.0, 0.0, 2.0);
-        s.settings.time_step = dt;
-        s.initialise();
-        const double E0 = s.energies().mechanical();
-        const int steps = static_cast<int>(std::lround(4e-4 / dt));
-        for (int k = 0; k < steps; ++k) s.step();
-        const Energies e = s.energies();
+        double E0 = 0;
+        const Energies e = run_shaken(s, dt, E0);
         INFO("dt " << dt << " broken " << s.break_events().size() << " residual " << e.dissipated << " fracture "
                    << e.fracture);
         REQUIRE(!s.break_events().empty());
