@@ -13,6 +13,7 @@
 #include "commands.hpp"
 
 #include "dem/sim/simulation.hpp"
+#include "dem/study/hash.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -282,6 +283,12 @@ int cmd_bench(int argc, char** argv)
                       << " N), lowest centre z = " << sci(zmin) << " m, translational KE "
                       << sci(sim.energies().kinetic_translational, 5) << " J, intact bonds " << bonds0 << " -> "
                       << r.bonds << "\n";
+            // The bits of the final state: equal digests mean an identical
+            // trajectory (any thread count gives the same).
+            std::string bits;
+            for (const auto* v : {&sim.particles.x, &sim.particles.v, &sim.particles.omega})
+                bits.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof((*v)[0]));
+            std::cout << "  state: sha256 of x, v, omega = " << dem::study::sha256_hex(bits).substr(0, 16) << "\n";
         }
     }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace dem {
 
@@ -56,8 +57,12 @@ inline const double* flat(const std::vector<Vec3>& v) { return v.empty() ? nullp
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const std::vector<BondType>& types, double dt,
                                   const ParallelBondOptions& opt, std::vector<Vec3>* damp_force,
-                                  std::vector<Vec3>* damp_moment, std::vector<double>* energy_before)
+                                  std::vector<Vec3>* damp_moment, std::vector<double>* energy_before,
+                                  Vec3* add_force, Vec3* add_torque)
 {
+    if ((add_force == nullptr) != (add_torque == nullptr))
+        throw std::invalid_argument("update_parallel_bonds: add_force and add_torque go together");
+    const bool accumulate = add_force != nullptr;
     if (energy_before && energy_before->size() != bonds.size()) energy_before->resize(bonds.size(), 0.0);
     const bool want_damp = damp_force && damp_moment;
     if (want_damp) {
@@ -87,7 +92,7 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
     constexpr int kBlock = bond_kernel::kBlock;
     const long nblk = (nb + kBlock - 1) / kBlock;
     std::size_t n_broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : n_broken)
+#pragma omp parallel for schedule(static) reduction(+ : n_broken) if (!accumulate)
     for (long blk = 0; blk < nblk; ++blk) {
         const long k0 = blk * kBlock;
         const int m = static_cast<int>(std::min<long>(kBlock, nb - k0));
@@ -156,9 +161,20 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                 (*damp_force)[k] = any_damping ? Vec3(s.Fd[0][j], s.Fd[1][j], s.Fd[2][j]) : Vec3::Zero();
                 (*damp_moment)[k] = any_damping ? Vec3(s.Md[0][j], s.Md[1][j], s.Md[2][j]) : Vec3::Zero();
             }
-            bonds.force_b[k] = Vec3(s.F[0][j], s.F[1][j], s.F[2][j]);
-            bonds.torque_a[k] = Vec3(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
-            bonds.torque_b[k] = Vec3(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
+            const Vec3 F(s.F[0][j], s.F[1][j], s.F[2][j]);
+            const Vec3 ta(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
+            const Vec3 tb(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
+            if (accumulate) {
+                const Index ia = bonds.a[k], ib = bonds.b[k];
+                add_force[ia] -= F;
+                add_torque[ia] += ta;
+                add_force[ib] += F;
+                add_torque[ib] += tb;
+            } else {
+                bonds.force_b[k] = F;
+                bonds.torque_a[k] = ta;
+                bonds.torque_b[k] = tb;
+            }
         }
     }
     return n_broken;

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <set>
 #include <sstream>
 
@@ -466,8 +469,23 @@ void Simulation::compute_forces(bool kick)
     const long np = static_cast<long>(pairs_.size());
     const double dt = settings.time_step;
     const RollingLaw* roll = rolling_.get();
+    const Vec3 g = settings.gravity;
+    // On one thread the pair and bond loads go straight onto the particles,
+    // in pair order and then bond order. Each particle then receives the same
+    // terms in the same order as from the gather below (whose lists are built
+    // in that order), so both paths give the same bits.
+#ifdef _OPENMP
+    const bool serial = omp_get_max_threads() == 1;
+#else
+    const bool serial = true;
+#endif
+    if (serial)
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.f[i] = p.mass[i] * g + p.f_ext[i];
+            p.torque[i] = p.t_ext[i];
+        }
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (!serial)
     for (long k = 0; k < np; ++k) {
         const Index i = pairs_[k].i, j = pairs_[k].j;
         const Vec3 d = p.x[j] - p.x[i];
@@ -488,7 +506,7 @@ void Simulation::compute_forces(bool kick)
         const double ai = p.radius[i] - 0.5 * delta, aj = p.radius[j] - 0.5 * delta;
         const Vec3 v_rel = p.v[i] - p.v[j] + (ai * p.omega[i] + aj * p.omega[j]).cross(n);
         const HertzMindlinResult hm = hertz_mindlin(pair_cc_[k], n, delta, v_rel, dt, pair_xi_[k]);
-        pair_f_[k] = -hm.F_n * n + hm.F_t;
+        const Vec3 F = -hm.F_n * n + hm.F_t;
         if (tally) {
             pair_dn_[k] = hm.D_n;
             pair_es_[k] = hm.E_s;
@@ -513,8 +531,16 @@ void Simulation::compute_forces(bool kick)
                 if (tally) pair_m_[k] = M;
             }
         }
-        pair_ti_[k] = ti;
-        pair_tj_[k] = tj;
+        if (serial) {
+            p.f[i] += F;
+            p.f[j] -= F;
+            p.torque[i] += ti;
+            p.torque[j] += tj;
+        } else {
+            pair_f_[k] = F;
+            pair_ti_[k] = ti;
+            pair_tj_[k] = tj;
+        }
     }
 
     bool bond_damping = false;
@@ -527,11 +553,11 @@ void Simulation::compute_forces(bool kick)
     const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options,
                                                       bond_damping ? &bond_fd_ : nullptr,
                                                       bond_damping ? &bond_md_ : nullptr,
-                                                      tally ? &bond_u_before_ : nullptr);
+                                                      tally ? &bond_u_before_ : nullptr,
+                                                      serial ? p.f.data() : nullptr, serial ? p.torque.data() : nullptr);
 
     const std::size_t n = p.size();
     const std::size_t npl = planes.size(), nw = npl + meshes.size();
-    const Vec3 g = settings.gravity;
     const double t_now = time_;
     const double h = 0.5 * dt;
     const long nblocks = static_cast<long>((n + block_ - 1) / block_);
@@ -568,9 +594,9 @@ void Simulation::compute_forces(bool kick)
                 Mr += M;
                 Es += hm.E_s;
             };
-            Vec3 f = p.mass[i] * g + p.f_ext[i];
-            Vec3 t = p.t_ext[i];
-            for (int e = pgather_off_[i]; e < pgather_off_[i + 1]; ++e) {
+            Vec3 f = serial ? p.f[i] : Vec3(p.mass[i] * g + p.f_ext[i]);
+            Vec3 t = serial ? p.torque[i] : p.t_ext[i];
+            for (int e = pgather_off_[i]; !serial && e < pgather_off_[i + 1]; ++e) {
                 const int k = pgather_[e] >> 1;
                 if (!pair_touch_[k]) continue;
                 if (pgather_[e] & 1) {
@@ -581,7 +607,7 @@ void Simulation::compute_forces(bool kick)
                     t += pair_ti_[k];
                 }
             }
-            if (has_bonds)
+            if (has_bonds && !serial)
                 for (int e = bgather_off_[i]; e < bgather_off_[i + 1]; ++e) {
                     const int k = bgather_[e] >> 1;
                     if (bonds.broken[k]) continue;

@@ -76,11 +76,18 @@ struct ParallelBondOptions {
 /// dissipation tally of the simulation. With `energy_before`, a bond that
 /// breaks in this call gets there its elastic energy in the state before the
 /// call (resized to the bond count; other entries are left as they are).
+/// With `add_force` and `add_torque` (both or neither; arrays of one entry
+/// per particle), the loads are not stored in force_b / torque_a / torque_b:
+/// each intact bond adds them straight onto the two particles, -F and t_a
+/// onto a, +F and t_b onto b, in bond order. That runs on one thread, and it
+/// gives each particle the same sums, in the same order, as adding the
+/// stored loads bond by bond (the serial path of Simulation::compute_forces).
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const std::vector<BondType>& types, double dt,
                                   const ParallelBondOptions& opt, std::vector<Vec3>* damp_force = nullptr,
                                   std::vector<Vec3>* damp_moment = nullptr,
-                                  std::vector<double>* energy_before = nullptr);
+                                  std::vector<double>* energy_before = nullptr, Vec3* add_force = nullptr,
+                                  Vec3* add_torque = nullptr);
 
 /// Stresses of one bond state (for output and tests).
 struct BondStress {
