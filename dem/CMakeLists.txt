@@ -34,15 +34,17 @@ target_compile_options(clamdem PUBLIC -ffp-contract=off)
 # branch-free kernels into vector code (a sqrt that may set errno, or a
 # select whose arms may raise a flag, is a branch).
 target_compile_options(clamdem PRIVATE -fno-math-errno -fno-trapping-math)
-# The two vector passes of the bond kernel (src/bond/bond_block.cpp) use the
-# widest vectors of the build machine. Only that file, which includes no
-# Eigen: with contraction off its vector code gives the same bits as a
+# The vector passes of the bond kernel (src/bond/bond_block.cpp) and of the
+# contact kernel (src/contact/contact_block.cpp) use the widest vectors of the
+# build machine. Only those files, which include no Eigen: with contraction
+# off their vector code gives the same bits as a
 # generic build; elsewhere -march=native would let Eigen's own packet code
 # (3x3 products, the study's dense algebra) use FMA and change bits, and an
 # inline function compiled both ways could be merged by the linker.
-option(CLAMDEM_NATIVE "Compile the bond kernel's vector passes for the build machine's CPU (-march=native)" ON)
+option(CLAMDEM_NATIVE "Compile the vector passes of the bond and contact kernels for the build machine's CPU (-march=native)" ON)
 if(CLAMDEM_NATIVE)
-    set_source_files_properties(src/bond/bond_block.cpp PROPERTIES COMPILE_OPTIONS -march=native)
+    set_source_files_properties(src/bond/bond_block.cpp src/contact/contact_block.cpp
+                                PROPERTIES COMPILE_OPTIONS -march=native)
 endif()
 # Calls inside the shared library bind locally (no PLT), so the force kernels
 # inline across functions.

@@ -3,6 +3,8 @@
 #include "dem/bond/strength_scatter.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
 
+#include "src/contact/contact_block.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -466,7 +468,6 @@ void Simulation::compute_forces(bool kick)
 {
     const bool tally = settings.dissipation_tally;
     ParticleStore& p = particles;
-    const long np = static_cast<long>(pairs_.size());
     const double dt = settings.time_step;
     const RollingLaw* roll = rolling_.get();
     const Vec3 g = settings.gravity;
@@ -485,63 +486,7 @@ void Simulation::compute_forces(bool kick)
             p.torque[i] = p.t_ext[i];
         }
 
-#pragma omp parallel for schedule(static) if (!serial)
-    for (long k = 0; k < np; ++k) {
-        const Index i = pairs_[k].i, j = pairs_[k].j;
-        const Vec3 d = p.x[j] - p.x[i];
-        const double rsum = p.radius[i] + p.radius[j];
-        const double dist2 = d.squaredNorm();
-        if (!(dist2 < rsum * rsum)) {
-            if (pair_touch_[k]) {
-                pair_touch_[k] = 0;
-                pair_xi_[k].setZero();
-                pair_mr_[k].setZero();
-            }
-            continue;
-        }
-        pair_touch_[k] = 1;
-        const double dist = std::sqrt(dist2);
-        const double delta = rsum - dist;
-        const Vec3 n = d * (1.0 / dist);
-        const double ai = p.radius[i] - 0.5 * delta, aj = p.radius[j] - 0.5 * delta;
-        const Vec3 v_rel = p.v[i] - p.v[j] + (ai * p.omega[i] + aj * p.omega[j]).cross(n);
-        const HertzMindlinResult hm = hertz_mindlin(pair_cc_[k], n, delta, v_rel, dt, pair_xi_[k]);
-        const Vec3 F = -hm.F_n * n + hm.F_t;
-        if (tally) {
-            pair_dn_[k] = hm.D_n;
-            pair_es_[k] = hm.E_s;
-            pair_ft_[k] = hm.F_t;
-            pair_ftd_[k] = hm.F_td;
-            pair_m_[k].setZero();
-        }
-        const Vec3 tt = n.cross(hm.F_t);
-        Vec3 ti = ai * tt, tj = aj * tt;
-        if (roll) {
-            const PairConstants& pc = materials.pair(p.material[i], p.material[j]);
-            if (pc.mu_r > 0.0) {
-                const double R_star = p.radius[i] * p.radius[j] / rsum;
-                const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-                const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
-                const Vec3 M = roll->torque(rolling_input(n, p.omega[i] - p.omega[j], hm, R_star, Ii * Ij / (Ii + Ij),
-                                                          p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]),
-                                                          pc.mu_r, dt),
-                                            pair_mr_[k]);
-                ti += M;
-                tj -= M;
-                if (tally) pair_m_[k] = M;
-            }
-        }
-        if (serial) {
-            p.f[i] += F;
-            p.f[j] -= F;
-            p.torque[i] += ti;
-            p.torque[j] += tj;
-        } else {
-            pair_f_[k] = F;
-            pair_ti_[k] = ti;
-            pair_tj_[k] = tj;
-        }
-    }
+    pair_forces(serial);
 
     bool bond_damping = false;
     for (const BondType& bt : bond_types) bond_damping = bond_damping || bt.damping_ratio > 0.0;
@@ -794,6 +739,124 @@ void Simulation::compute_forces(bool kick)
     if (n_broke > 0) record_breaks();
 }
 
+void Simulation::pair_forces(bool serial)
+{
+    namespace ck = contact_kernel;
+    const bool tally = settings.dissipation_tally;
+    ParticleStore& p = particles;
+    const long np = static_cast<long>(pairs_.size());
+    const double dt = settings.time_step;
+    const RollingLaw* roll = rolling_.get();
+    // The pairs in contact, in pair order, fill blocks for the vector kernel
+    // (contact_block.hpp); each full block is computed and then committed:
+    // the new spring, the rolling torque (scalar: the laws are virtual) and
+    // the loads, added onto the particles (serial) or stored for the gather.
+    constexpr long chunk = 4096;  // pairs per scheduling unit
+    const long nchunks = (np + chunk - 1) / chunk;
+#pragma omp parallel if (!serial)
+    {
+        ck::PairBlock b;
+        long pair_of[ck::kBlock];
+        int m = 0;
+        auto flush = [&]() {
+            ck::hertz_mindlin_block(b, m, dt);
+            for (int q = 0; q < m; ++q) {
+                const long k = pair_of[q];
+                const Index i = pairs_[k].i, j = pairs_[k].j;
+                pair_xi_[k] = Vec3(b.xi[0][q], b.xi[1][q], b.xi[2][q]);
+                const Vec3 F(b.F[0][q], b.F[1][q], b.F[2][q]);
+                Vec3 ti(b.ti[0][q], b.ti[1][q], b.ti[2][q]), tj(b.tj[0][q], b.tj[1][q], b.tj[2][q]);
+                if (tally) {
+                    pair_dn_[k] = b.D_n[q];
+                    pair_es_[k] = b.E_s[q];
+                    pair_ft_[k] = Vec3(b.F_t[0][q], b.F_t[1][q], b.F_t[2][q]);
+                    pair_ftd_[k] = Vec3(b.F_td[0][q], b.F_td[1][q], b.F_td[2][q]);
+                    pair_m_[k].setZero();
+                }
+                if (roll) {
+                    const PairConstants& pc = materials.pair(p.material[i], p.material[j]);
+                    if (pc.mu_r > 0.0) {
+                        HertzMindlinResult hm;
+                        hm.F_n = b.F_n[q];
+                        hm.S_n = b.S_n[q];
+                        const Vec3 n(b.n[0][q], b.n[1][q], b.n[2][q]);
+                        const double R_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+                        const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+                        const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
+                        const Vec3 M = roll->torque(
+                            rolling_input(n, p.omega[i] - p.omega[j], hm, R_star, Ii * Ij / (Ii + Ij),
+                                          p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]), pc.mu_r, dt),
+                            pair_mr_[k]);
+                        ti += M;
+                        tj -= M;
+                        if (tally) pair_m_[k] = M;
+                    }
+                }
+                if (serial) {
+                    p.f[i] += F;
+                    p.f[j] -= F;
+                    p.torque[i] += ti;
+                    p.torque[j] += tj;
+                } else {
+                    pair_f_[k] = F;
+                    pair_ti_[k] = ti;
+                    pair_tj_[k] = tj;
+                }
+            }
+            m = 0;
+        };
+        // Raw pointers: a byte store (pair_touch_) may alias anything, so
+        // the vectors' own pointers would be reloaded after each one.
+        const Pair* pr = pairs_.data();
+        const Vec3* x = p.x.data();
+        const Vec3* v = p.v.data();
+        const Vec3* w = p.omega.data();
+        const double* rad = p.radius.data();
+        const ContactCoeffs* ccs = pair_cc_.data();
+        Vec3* xis = pair_xi_.data();
+        Vec3* mrs = pair_mr_.data();
+        std::uint8_t* touch = pair_touch_.data();
+#pragma omp for schedule(static) nowait
+        for (long c = 0; c < nchunks; ++c) {
+            const long k_end = std::min(np, (c + 1) * chunk);
+            for (long k = c * chunk; k < k_end; ++k) {
+                const Index i = pr[k].i, j = pr[k].j;
+                const Vec3 d = x[j] - x[i];
+                const double rsum = rad[i] + rad[j];
+                if (!(d.squaredNorm() < rsum * rsum)) {
+                    if (touch[k]) {
+                        touch[k] = 0;
+                        xis[k].setZero();
+                        mrs[k].setZero();
+                    }
+                    continue;
+                }
+                if (!touch[k]) touch[k] = 1;
+                const ContactCoeffs& cc = ccs[k];
+                for (int e = 0; e < 3; ++e) {
+                    b.d[e][m] = d[e];
+                    b.vi[e][m] = v[i][e];
+                    b.vj[e][m] = v[j][e];
+                    b.wi[e][m] = w[i][e];
+                    b.wj[e][m] = w[j][e];
+                    b.xi[e][m] = xis[k][e];
+                }
+                b.ri[m] = rad[i];
+                b.rj[m] = rad[j];
+                b.k_n[m] = cc.k_n;
+                b.s_n[m] = cc.s_n;
+                b.s_t[m] = cc.s_t;
+                b.c_n[m] = cc.c_n;
+                b.c_t[m] = cc.c_t;
+                b.mu_s[m] = cc.mu_s;
+                pair_of[m++] = k;
+                if (m == ck::kBlock) flush();
+            }
+        }
+        if (m > 0) flush();
+    }
+}
+
 void Simulation::tally_step(bool kick)
 {
     // Powers at the on-step velocities: walls (from the gather), pairs, bonds.
@@ -909,6 +972,7 @@ void Simulation::record_breaks()
         ++particles.broken_bonds[b];
     }
 }
+
 
 namespace {
 

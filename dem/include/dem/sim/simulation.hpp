@@ -194,6 +194,7 @@ private:
     /// Evaluates all forces at the current state. With `kick`, the gather
     /// loop also applies the second half-kick of velocity Verlet.
     void compute_forces(bool kick);
+    void pair_forces(bool serial);  // the pair contacts of compute_forces
     /// Advances the dissipation tally by this evaluation (after the kick).
     void tally_step(bool kick);
     /// Adds the pair and bond dissipation powers (and the spring energies) of this evaluation.
