@@ -1,4 +1,4 @@
-// The two vector passes of the parallel-bond kernel (see bond_block.hpp;
+// The vector passes of the parallel-bond kernel (see bond_block.hpp;
 // equations in dem/include/dem/bond/parallel_bond.hpp). Each lane computes
 // one bond, operation for operation as the scalar formulas, so the results do
 // not depend on the vector width.
@@ -32,17 +32,28 @@ inline double dot(double ax, double ay, double az, double bx, double by, double 
 }
 
 template <bool Damped>
-void increment_and_load_t(BondBlock& s, int m, const double* Fn0, const double* Mt0, const double* rbond, double dt,
+void increment_and_load_t(BondBlock& s, int m, const HistoryColumns& h, const double* rbond, double dt,
                           double abs_tension);
 
 }  // namespace
 
-void carry_history(BondBlock& s, int m, const double* Fs0, const double* Mb0, const double* np0, double dt)
+void carry_history(BondBlock& s, int m, const HistoryColumns& h, double dt)
 {
     // The rotation onto the new normal is the rotation that takes n_prev onto
     // n, in Rodrigues' form with the unnormalised axis a = n_prev x n
     // (|a| = sin, c = cos): R u = c u + a x u + a (a.u) / (1 + c); none
     // when a = 0 or n has turned over.
+    // The columns as plain pointers: read through h inside the loop, GCC
+    // makes gathers of them.
+    const double* const Fsx = h.Fs[0];
+    const double* const Fsy = h.Fs[1];
+    const double* const Fsz = h.Fs[2];
+    const double* const Mbx = h.Mb[0];
+    const double* const Mby = h.Mb[1];
+    const double* const Mbz = h.Mb[2];
+    const double* const npx = h.n_prev[0];
+    const double* const npy = h.n_prev[1];
+    const double* const npz = h.n_prev[2];
 #pragma omp simd
     for (int j = 0; j < m; ++j) {
         const double dx = s.d[0][j], dy = s.d[1][j], dz = s.d[2][j];
@@ -56,7 +67,7 @@ void carry_history(BondBlock& s, int m, const double* Fs0, const double* Mb0, co
         s.L[j] = L;
         s.la[j] = la;
         s.lb[j] = L - la;
-        const double px = np0[3 * j], py = np0[3 * j + 1], pz = np0[3 * j + 2];
+        const double px = npx[j], py = npy[j], pz = npz[j];
         double ax, ay, az;
         cross(px, py, pz, nx, ny, nz, ax, ay, az);
         const double c = dot(px, py, pz, nx, ny, nz);
@@ -65,19 +76,19 @@ void carry_history(BondBlock& s, int m, const double* Fs0, const double* Mb0, co
         const double one_pc = 1.0 + c;
         const bool identity = (a2 == 0.0) | !(c > -1.0 + 1e-12);
         const double inv_1pc = 1.0 / (identity ? 2.0 : one_pc);
-        auto align = [&](const double* u, double (*out)[kBlock]) {
+        auto align = [&](double ux, double uy, double uz, double (*out)[kBlock]) {
             double cx, cy, cz;
-            cross(ax, ay, az, u[0], u[1], u[2], cx, cy, cz);
-            const double g = dot(ax, ay, az, u[0], u[1], u[2]) * inv_1pc;
-            const double r0 = c * u[0] + cx + ax * g;
-            const double r1 = c * u[1] + cy + ay * g;
-            const double r2 = c * u[2] + cz + az * g;
-            out[0][j] = identity ? u[0] : r0;
-            out[1][j] = identity ? u[1] : r1;
-            out[2][j] = identity ? u[2] : r2;
+            cross(ax, ay, az, ux, uy, uz, cx, cy, cz);
+            const double g = dot(ax, ay, az, ux, uy, uz) * inv_1pc;
+            const double r0 = c * ux + cx + ax * g;
+            const double r1 = c * uy + cy + ay * g;
+            const double r2 = c * uz + cz + az * g;
+            out[0][j] = identity ? ux : r0;
+            out[1][j] = identity ? uy : r1;
+            out[2][j] = identity ? uz : r2;
         };
-        align(Fs0 + 3 * j, s.Fs);
-        align(Mb0 + 3 * j, s.Mb);
+        align(Fsx[j], Fsy[j], Fsz[j], s.Fs);
+        align(Mbx[j], Mby[j], Mbz[j], s.Mb);
         // The twist of the frame about n: the mean spin.
         const double x = 0.5
                          * dot(s.wa[0][j] + s.wb[0][j], s.wa[1][j] + s.wb[1][j], s.wa[2][j] + s.wb[2][j], nx, ny,
@@ -96,9 +107,11 @@ void carry_history(BondBlock& s, int m, const double* Fs0, const double* Mb0, co
 namespace {
 
 template <bool Damped>
-void increment_and_load_t(BondBlock& s, int m, const double* Fn0, const double* Mt0, const double* rbond, double dt,
-                        double abs_tension)
+void increment_and_load_t(BondBlock& s, int m, const HistoryColumns& h, const double* rbond, double dt,
+                          double abs_tension)
 {
+    const double* const Fn0 = h.Fn;
+    const double* const Mt0 = h.Mt;
 #pragma omp simd
     for (int j = 0; j < m; ++j) {
         const double nx = s.n[0][j], ny = s.n[1][j], nz = s.n[2][j];
@@ -156,8 +169,13 @@ void increment_and_load_t(BondBlock& s, int m, const double* Fn0, const double* 
         mz += kb * wbz;
         // The select is on a double: a bool invariant would keep the loop scalar.
         const double Fn_abs = std::fabs(Fn);
+        double sigma, tau;
         section_stress(abs_tension > 0.0 ? Fn_abs : Fn, std::sqrt(dot(fx, fy, fz, fx, fy, fz)), Mt,
-                       std::sqrt(dot(mx, my, mz, mx, my, mz)), 1.0 / r, s.sigma[j], s.tau[j]);
+                       std::sqrt(dot(mx, my, mz, mx, my, mz)), 1.0 / r, sigma, tau);
+        s.sigma[j] = sigma;
+        s.tau[j] = tau;
+        const double us = sigma * s.inv_sig[j], ut = tau * s.inv_tau[j];
+        s.u[j] = us >= ut ? us : ut;
         s.Fn[j] = Fn;
         s.Mt[j] = Mt;
         s.vn[j] = vn;
@@ -212,13 +230,50 @@ void increment_and_load_t(BondBlock& s, int m, const double* Fn0, const double* 
 
 }  // namespace
 
-void increment_and_load(BondBlock& s, int m, const double* Fn0, const double* Mt0, const double* rbond, double dt,
+void increment_and_load(BondBlock& s, int m, const HistoryColumns& h, const double* rbond, double dt,
                         double abs_tension, bool damped)
 {
     if (damped)
-        increment_and_load_t<true>(s, m, Fn0, Mt0, rbond, dt, abs_tension);
+        increment_and_load_t<true>(s, m, h, rbond, dt, abs_tension);
     else
-        increment_and_load_t<false>(s, m, Fn0, Mt0, rbond, dt, abs_tension);
+        increment_and_load_t<false>(s, m, h, rbond, dt, abs_tension);
+}
+
+void store_history(BondBlock& s, int m, const HistoryColumns& h)
+{
+    double* const Fn = h.Fn;
+    double* const Mt = h.Mt;
+    double* const ut = h.utilisation;
+    double* const Fsx = h.Fs[0];
+    double* const Fsy = h.Fs[1];
+    double* const Fsz = h.Fs[2];
+    double* const Mbx = h.Mb[0];
+    double* const Mby = h.Mb[1];
+    double* const Mbz = h.Mb[2];
+    double* const npx = h.n_prev[0];
+    double* const npy = h.n_prev[1];
+    double* const npz = h.n_prev[2];
+    // Selects between the new and the stored value on every lane: no branch.
+    // `intact` is made by a select on doubles: with `live && !(u >= 1)` GCC
+    // keeps the loop scalar.
+#pragma omp simd
+    for (int j = 0; j < m; ++j) {
+        const bool live = s.live[j] > 0.0;
+        s.intact[j] = s.u[j] >= 1.0 ? 0.0 : s.live[j];
+        const bool intact = s.intact[j] > 0.0;
+        Fn[j] = live ? s.Fn[j] : Fn[j];
+        Mt[j] = live ? s.Mt[j] : Mt[j];
+        ut[j] = live ? s.u[j] : ut[j];
+        Fsx[j] = live ? s.Fs[0][j] : Fsx[j];
+        Fsy[j] = live ? s.Fs[1][j] : Fsy[j];
+        Fsz[j] = live ? s.Fs[2][j] : Fsz[j];
+        Mbx[j] = live ? s.Mb[0][j] : Mbx[j];
+        Mby[j] = live ? s.Mb[1][j] : Mby[j];
+        Mbz[j] = live ? s.Mb[2][j] : Mbz[j];
+        npx[j] = intact ? s.n[0][j] : npx[j];
+        npy[j] = intact ? s.n[1][j] : npy[j];
+        npz[j] = intact ? s.n[2][j] : npz[j];
+    }
 }
 
 }  // namespace dem::bond_kernel

@@ -52,6 +52,21 @@ namespace {
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 inline const double* flat(const std::vector<Vec3>& v) { return v.empty() ? nullptr : v[0].data(); }
 
+// The constants of one bond type that the kernel gathers per bond.
+struct TypeConstants {
+    double Sn, St, zeta, inv_sig, inv_tau;
+};
+
+bond_kernel::HistoryColumns history_from(BondStore& b, long k0)
+{
+    return {&b.Fn[k0],
+            &b.Mt[k0],
+            &b.utilisation[k0],
+            {&b.Fs.x[k0], &b.Fs.y[k0], &b.Fs.z[k0]},
+            {&b.Mb.x[k0], &b.Mb.y[k0], &b.Mb.z[k0]},
+            {&b.n_prev.x[k0], &b.n_prev.y[k0], &b.n_prev.z[k0]}};
+}
+
 }  // namespace
 
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
@@ -70,14 +85,10 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
         damp_moment->resize(bonds.size());
     }
     const long nb = static_cast<long>(bonds.size());
-    // Inverse strengths per type, without allocating (a few types in practice).
-    constexpr std::size_t max_cached = 64;
-    double inv_sig[max_cached], inv_tau[max_cached];
-    const std::size_t ncache = std::min(types.size(), max_cached);
-    for (std::size_t t = 0; t < ncache; ++t) {
-        inv_sig[t] = 1.0 / types[t].normal_strength;
-        inv_tau[t] = 1.0 / types[t].shear_strength;
-    }
+    std::vector<TypeConstants> tc(types.size());
+    for (std::size_t t = 0; t < types.size(); ++t)
+        tc[t] = {types[t].normal_stiffness, types[t].shear_stiffness, types[t].damping_ratio,
+                 1.0 / types[t].normal_strength, 1.0 / types[t].shear_strength};
     // Strength modifiers and dashpots: skipped when off.
     const bool scatter = !bonds.strength_factor.empty();
     bool any_rate = false, any_damping = false;
@@ -99,7 +110,7 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
         bond_kernel::BondBlock s;
         for (int j = 0; j < m; ++j) {
             const Index ia = bonds.a[k0 + j], ib = bonds.b[k0 + j];
-            const BondType& t = types[bonds.type[k0 + j]];
+            const TypeConstants& t = tc[bonds.type[k0 + j]];
             for (int c = 0; c < 3; ++c) {
                 s.d[c][j] = X[3 * ib + c] - X[3 * ia + c];
                 s.va[c][j] = V[3 * ia + c];
@@ -109,54 +120,52 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             }
             s.ra[j] = p.radius[ia];
             s.rb[j] = p.radius[ib];
-            s.Sn[j] = t.normal_stiffness;
-            s.St[j] = t.shear_stiffness;
-            s.zeta[j] = t.damping_ratio;
+            s.Sn[j] = t.Sn;
+            s.St[j] = t.St;
+            s.zeta[j] = t.zeta;
+            s.inv_sig[j] = t.inv_sig;
+            s.inv_tau[j] = t.inv_tau;
+            s.live[j] = bonds.broken[k0 + j] ? 0.0 : 1.0;
             if (any_damping) {
                 s.ms[j] = p.mass[ia] * p.mass[ib] / (p.mass[ia] + p.mass[ib]);
                 s.ins[j] = p.inertia[ia] * p.inertia[ib] / (p.inertia[ia] + p.inertia[ib]);
             }
         }
-        bond_kernel::carry_history(s, m, bonds.Fs[k0].data(), bonds.Mb[k0].data(), bonds.n_prev[k0].data(), dt);
-        bond_kernel::increment_and_load(s, m, &bonds.Fn[k0], &bonds.Mt[k0], &bonds.radius[k0], dt, abs_tension,
-                                        any_damping);
-        // Commit: strengths (with their modifiers), breakage, the new state.
+        const bond_kernel::HistoryColumns h = history_from(bonds, k0);
+        bond_kernel::carry_history(s, m, h, dt);
+        bond_kernel::increment_and_load(s, m, h, &bonds.radius[k0], dt, abs_tension, any_damping);
+        // The strengths with their modifiers, and breakage (on the state
+        // before this update, which store_history then overwrites).
         for (int j = 0; j < m; ++j) {
+            if (!(s.live[j] > 0.0)) continue;
             const long k = k0 + j;
-            if (bonds.broken[k]) continue;
-            const int ty = bonds.type[k];
-            const BondType& t = types[ty];
-            double is = static_cast<std::size_t>(ty) < ncache ? inv_sig[ty] : 1.0 / t.normal_strength;
-            double it = static_cast<std::size_t>(ty) < ncache ? inv_tau[ty] : 1.0 / t.shear_strength;
             if (scatter || any_rate) {
+                const BondType& t = types[bonds.type[k]];
                 double f = scatter ? bonds.strength_factor[k] : 1.0;
                 if (any_rate && t.rate_coefficient > 0.0)
                     f *= rate_strength_factor(t.rate_coefficient, std::fabs(s.vn[j]) / s.L[j], t.reference_rate);
                 if (f != 1.0) {
                     const double g = 1.0 / f;
-                    is *= g;
-                    it *= g;
+                    s.u[j] = stress_against(s.sigma[j], s.tau[j], s.inv_sig[j] * g, s.inv_tau[j] * g).utilisation;
                 }
             }
-            const double u = stress_against(s.sigma[j], s.tau[j], is, it).utilisation;
-            if (u >= 1.0 && energy_before)
-                (*energy_before)[k] = parallel_bond_energy(bonds.Fn[k], bonds.Fs[k], bonds.Mt[k], bonds.Mb[k],
-                                                           bonds.radius[k], t);
-            bonds.utilisation[k] = u;
-            bonds.Fn[k] = s.Fn[j];
-            bonds.Fs[k] = Vec3(s.Fs[0][j], s.Fs[1][j], s.Fs[2][j]);
-            bonds.Mt[k] = s.Mt[j];
-            bonds.Mb[k] = Vec3(s.Mb[0][j], s.Mb[1][j], s.Mb[2][j]);
-            if (u >= 1.0) {
-                // The state at breakage is kept for the event record.
+            if (s.u[j] >= 1.0) {
+                if (energy_before)
+                    (*energy_before)[k] = parallel_bond_energy(bonds.Fn[k], bonds.Fs.get(k), bonds.Mt[k],
+                                                               bonds.Mb.get(k), bonds.radius[k],
+                                                               types[bonds.type[k]]);
                 bonds.broken[k] = 1;
                 bonds.force_b[k].setZero();
                 bonds.torque_a[k].setZero();
                 bonds.torque_b[k].setZero();
                 ++n_broken;
-                continue;
             }
-            bonds.n_prev[k] = Vec3(s.n[0][j], s.n[1][j], s.n[2][j]);
+        }
+        bond_kernel::store_history(s, m, h);
+        // The loads of the bonds that stay intact.
+        for (int j = 0; j < m; ++j) {
+            if (!(s.intact[j] > 0.0)) continue;
+            const long k = k0 + j;
             if (want_damp) {
                 (*damp_force)[k] = any_damping ? Vec3(s.Fd[0][j], s.Fd[1][j], s.Fd[2][j]) : Vec3::Zero();
                 (*damp_moment)[k] = any_damping ? Vec3(s.Md[0][j], s.Md[1][j], s.Md[2][j]) : Vec3::Zero();

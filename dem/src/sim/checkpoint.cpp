@@ -108,10 +108,10 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const
         o.put(bonds.radius[k]);
         o.put(bonds.length0[k]);
         o.put(bonds.Fn[k]);
-        o.vec(bonds.Fs[k]);
+        o.vec(bonds.Fs.get(k));
         o.put(bonds.Mt[k]);
-        o.vec(bonds.Mb[k]);
-        o.vec(bonds.n_prev[k]);
+        o.vec(bonds.Mb.get(k));
+        o.vec(bonds.n_prev.get(k));
         o.put(bonds.utilisation[k]);
     }
     // Contact histories of pairs in the list (non-zero ones suffice).
@@ -217,10 +217,10 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
         bonds.radius[k] = in.get<double>();
         bonds.length0[k] = in.get<double>();
         bonds.Fn[k] = in.get<double>();
-        bonds.Fs[k] = in.vec();
+        bonds.Fs.set(k, in.vec());
         bonds.Mt[k] = in.get<double>();
-        bonds.Mb[k] = in.vec();
-        bonds.n_prev[k] = in.vec();
+        bonds.Mb.set(k, in.vec());
+        bonds.n_prev.set(k, in.vec());
         bonds.utilisation[k] = in.get<double>();
     }
     index_bonds();

@@ -166,10 +166,10 @@ void Simulation::index_bonds()
         sorted.length0[s] = bonds.length0[k];
         sorted.broken[s] = bonds.broken[k];
         sorted.Fn[s] = bonds.Fn[k];
-        sorted.Fs[s] = bonds.Fs[k];
+        sorted.Fs.set(s, bonds.Fs.get(k));
         sorted.Mt[s] = bonds.Mt[k];
-        sorted.Mb[s] = bonds.Mb[k];
-        sorted.n_prev[s] = bonds.n_prev[k];
+        sorted.Mb.set(s, bonds.Mb.get(k));
+        sorted.n_prev.set(s, bonds.n_prev.get(k));
         sorted.utilisation[s] = bonds.utilisation[k];
     }
     bonds = std::move(sorted);
@@ -885,7 +885,7 @@ void Simulation::record_breaks()
         if (bonds.broken[k] != 1) continue;
         bonds.broken[k] = 2;
         const Index a = bonds.a[k], b = bonds.b[k];
-        const BondStress s = parallel_bond_stress(bonds.Fn[k], bonds.Fs[k], bonds.Mt[k], bonds.Mb[k],
+        const BondStress s = parallel_bond_stress(bonds.Fn[k], bonds.Fs.get(k), bonds.Mt[k], bonds.Mb.get(k),
                                                   bonds.radius[k], bond_types[bonds.type[k]],
                                                   settings.bond_options.absolute_tension);
         BreakEvent e;
@@ -902,8 +902,8 @@ void Simulation::record_breaks()
         // The bond acted over the first half of the step it broke in: it
         // releases the mean of its energies before and in that step.
         if (settings.dissipation_tally)
-            tally_[t_fracture] += 0.5 * (bond_u_before_[k] + parallel_bond_energy(bonds.Fn[k], bonds.Fs[k], bonds.Mt[k],
-                                                                              bonds.Mb[k], bonds.radius[k],
+            tally_[t_fracture] += 0.5 * (bond_u_before_[k] + parallel_bond_energy(bonds.Fn[k], bonds.Fs.get(k), bonds.Mt[k],
+                                                                              bonds.Mb.get(k), bonds.radius[k],
                                                                               bond_types[bonds.type[k]]));
         ++particles.broken_bonds[a];
         ++particles.broken_bonds[b];
@@ -1052,7 +1052,7 @@ Energies Simulation::energies() const
     }
     for (std::size_t k = 0; k < bonds.size(); ++k)
         if (!bonds.broken[k])
-            e.bond_elastic += parallel_bond_energy(bonds.Fn[k], bonds.Fs[k], bonds.Mt[k], bonds.Mb[k],
+            e.bond_elastic += parallel_bond_energy(bonds.Fn[k], bonds.Fs.get(k), bonds.Mt[k], bonds.Mb.get(k),
                                                    bonds.radius[k], bond_types[bonds.type[k]]);
     e.work_in = work_in_;
     e.dissipated = mech0_ + work_in_ - e.mechanical();

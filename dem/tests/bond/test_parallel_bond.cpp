@@ -72,8 +72,8 @@ TEST_CASE("Single bond in tension, shear, twist and bending matches closed forms
         drive(s, Vec3(0, 1e-4, 0), Vec3::Zero(), n);
         const double ds = 1e-4 * n * dt;
         // Small rotation of the axis: ds/L ~ 1e-6, so the closed form holds to ~1e-6.
-        CHECK(s.bonds.Fs[0].norm() == Approx(St * A * ds).epsilon(1e-5));
-        CHECK(s.bonds.Fs[0].y() < 0);
+        CHECK(s.bonds.Fs.get(0).norm() == Approx(St * A * ds).epsilon(1e-5));
+        CHECK(s.bonds.Fs.get(0).y() < 0);
     }
     SECTION("twist: M_t = S_t J dtheta")
     {
@@ -89,7 +89,7 @@ TEST_CASE("Single bond in tension, shear, twist and bending matches closed forms
         Simulation s = bonded_pair(Sn, St, 1e30, 1e30, dt);
         drive(s, Vec3::Zero(), Vec3(0, 0, 1.0), n);
         const double th = 1.0 * n * dt;
-        CHECK(s.bonds.Mb[0].norm() == Approx(Sn * I * th).epsilon(1e-6));
+        CHECK(s.bonds.Mb.get(0).norm() == Approx(Sn * I * th).epsilon(1e-6));
     }
 }
 
@@ -104,8 +104,8 @@ TEST_CASE("A rigidly rotating bonded pair carries no bond force", "[bond]")
     for (int k = 0; k < 2000; ++k) {
         set_rigid_rotation(s, c, w, s.time() + s.settings.time_step);
         s.step();
-        fmax = std::max(fmax, std::fabs(s.bonds.Fn[0]) + s.bonds.Fs[0].norm());
-        mmax = std::max(mmax, std::fabs(s.bonds.Mt[0]) + s.bonds.Mb[0].norm());
+        fmax = std::max(fmax, std::fabs(s.bonds.Fn[0]) + s.bonds.Fs.get(0).norm());
+        mmax = std::max(mmax, std::fabs(s.bonds.Mt[0]) + s.bonds.Mb.get(0).norm());
     }
     // Zero up to round-off; compare with a bond force at a strain of 1e-12.
     const double A = pi * r * r;
@@ -116,7 +116,7 @@ TEST_CASE("A rigidly rotating bonded pair carries no bond force", "[bond]")
 TEST_CASE("A stored shear force turns with the bond frame", "[bond]")
 {
     Simulation s = bonded_pair(2e12, 1e12, 1e30, 1e30, 1e-7);
-    s.bonds.Fs[0] = Vec3(0, 1e-3, 0);
+    s.bonds.Fs.set(0, Vec3(0, 1e-3, 0));
     const double w = 100.0;
     const Vec3 c(r, 0, 0);
     s.particles.fixed[0] = s.particles.fixed[1] = 1;
@@ -125,9 +125,9 @@ TEST_CASE("A stored shear force turns with the bond frame", "[bond]")
         s.step();
     }
     const Vec3 n = (s.particles.x[1] - s.particles.x[0]).normalized();
-    CHECK(s.bonds.Fs[0].norm() == Approx(1e-3).epsilon(1e-9));
-    CHECK(std::fabs(s.bonds.Fs[0].dot(n)) < 1e-12);
-    CHECK(s.bonds.Fs[0].dot(Vec3(0, 0, 1).cross(n)) == Approx(1e-3).epsilon(1e-6));
+    CHECK(s.bonds.Fs.get(0).norm() == Approx(1e-3).epsilon(1e-9));
+    CHECK(std::fabs(s.bonds.Fs.get(0).dot(n)) < 1e-12);
+    CHECK(s.bonds.Fs.get(0).dot(Vec3(0, 0, 1).cross(n)) == Approx(1e-3).epsilon(1e-6));
 }
 
 TEST_CASE("A bond breaks when its utilisation reaches 1, also with dt halved", "[bond]")

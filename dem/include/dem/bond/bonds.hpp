@@ -3,6 +3,7 @@
 /// Bond types (parameters per material pair) and the structure-of-arrays
 /// bond store with each bond's history (the parallel-bond state).
 #include "dem/core/types.hpp"
+#include "dem/core/vec3_columns.hpp"
 
 #include <string>
 #include <vector>
@@ -48,19 +49,21 @@ struct BondStore {
     // Geometry fixed at creation.
     std::vector<double> radius;    ///< R_B, m
     std::vector<double> length0;   ///< centre distance at creation, m
-    // History (the bond's state), in the current bond frame.
+    // History (the bond's state), in the current bond frame; the vectors in
+    // columns, as the kernel's vector passes read and write them.
     std::vector<double> Fn;        ///< normal force, N, tension positive
-    std::vector<Vec3> Fs;          ///< shear force on b, N
+    Vec3Columns Fs;                ///< shear force on b, N
     std::vector<double> Mt;        ///< twisting moment on b about n, N m
-    std::vector<Vec3> Mb;          ///< bending moment on b, N m
-    std::vector<Vec3> n_prev;      ///< unit normal a->b of the last update
+    Vec3Columns Mb;                ///< bending moment on b, N m
+    Vec3Columns n_prev;            ///< unit normal a->b of the last update
     std::vector<double> utilisation;  ///< max(sigma/sigma_c, tau/tau_c) of the last update
     /// Weibull strength factor w per bond (strength_scatter.hpp), in bond
     /// order; empty when no bond type has scatter. A function of the seed and
     /// the two particle ids, so it is re-derived (Simulation::index_bonds)
     /// rather than stored in checkpoints.
     std::vector<double> strength_factor;
-    // Per-step outputs.
+    // Per-step outputs (one Vec3 each, as the per-particle gather of
+    // Simulation::compute_forces adds them).
     std::vector<Vec3> force_b, torque_a, torque_b;
 
     std::size_t size() const { return a.size(); }
