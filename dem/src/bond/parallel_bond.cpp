@@ -85,7 +85,10 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
         damp_moment->resize(bonds.size());
     }
     const long nb = static_cast<long>(bonds.size());
-    std::vector<TypeConstants> tc(types.size());
+    // The per-type constants; the buffer grows once (no allocation per step).
+    static thread_local std::vector<TypeConstants> tc_buffer;
+    tc_buffer.resize(types.size());
+    TypeConstants* const tc = tc_buffer.data();  // the caller's buffer, shared by the threads below
     for (std::size_t t = 0; t < types.size(); ++t)
         tc[t] = {types[t].normal_stiffness, types[t].shear_stiffness, types[t].damping_ratio,
                  1.0 / types[t].normal_strength, 1.0 / types[t].shear_strength};

@@ -1,0 +1,121 @@
+// The vector pass of the pair-contact kernel (src/contact/contact_block.cpp)
+// against the scalar law hertz_mindlin() and the pair loop's formulas: every
+// output, to the bit, for pairs that stick, slide, separate (F_n clamped to
+// 0), carry no spring, or a spring along the normal.
+#include "../../src/contact/contact_block.hpp"
+#include "dem/contact/hertz_mindlin.hpp"
+
+#include <catch2/catch.hpp>
+#include <random>
+
+using namespace dem;
+
+namespace {
+
+struct Case {
+    Vec3 d, vi, vj, wi, wj, xi;
+    double ri, rj;
+    ContactCoeffs cc;
+};
+
+// Random pairs in contact (overlap up to 2 % of r_i + r_j), with springs of
+// each kind in turn.
+std::vector<Case> cases(int n)
+{
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+    std::vector<Case> out;
+    for (int k = 0; k < n; ++k) {
+        Case c;
+        c.ri = 0.4e-3 + 0.4e-3 * pos(rng);
+        c.rj = 0.4e-3 + 0.4e-3 * pos(rng);
+        const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+        c.d = dir * (c.ri + c.rj) * (1.0 - 0.02 * pos(rng));
+        c.vi = Vec3(u(rng), u(rng), u(rng)) * 2.0;
+        c.vj = Vec3(u(rng), u(rng), u(rng)) * 2.0;
+        c.wi = Vec3(u(rng), u(rng), u(rng)) * 1e3;
+        c.wj = Vec3(u(rng), u(rng), u(rng)) * 1e3;
+        switch (k % 4) {
+        case 0: c.xi = Vec3::Zero(); break;                                 // a new contact
+        case 1: c.xi = Vec3(u(rng), u(rng), u(rng)) * 1e-8; break;          // sticks
+        case 2: c.xi = Vec3(u(rng), u(rng), u(rng)) * 1e-4; break;          // slides
+        default: c.xi = dir * (1e-8 * u(rng)); break;                        // along n: nothing left
+        }
+        PairConstants pc;
+        pc.E_star = 1e9 * (1.0 + pos(rng));
+        pc.G_star = 0.4e9 * (1.0 + pos(rng));
+        pc.gamma_n = 0.5 * pos(rng);
+        pc.gamma_t = 0.5 * pos(rng);
+        pc.mu_s = 0.6 * pos(rng);
+        c.cc = contact_coeffs(pc, c.ri * c.rj / (c.ri + c.rj), 1e-6 * (1.0 + pos(rng)));
+        out.push_back(c);
+    }
+    return out;
+}
+
+bool same(double a, double b) { return a == b || (a != a && b != b); }
+
+}  // namespace
+
+TEST_CASE("The contact block kernel gives the scalar Hertz-Mindlin result to the bit", "[contact]")
+{
+    const double dt = 1e-7;
+    const int n = contact_kernel::kBlock + 37;  // one full block and a part
+    const std::vector<Case> in = cases(n);
+    int sliding = 0, clamped = 0, mismatches = 0;
+    for (int k0 = 0; k0 < n; k0 += contact_kernel::kBlock) {
+        const int m = std::min(contact_kernel::kBlock, n - k0);
+        contact_kernel::PairBlock b;
+        for (int q = 0; q < m; ++q) {
+            const Case& c = in[k0 + q];
+            for (int e = 0; e < 3; ++e) {
+                b.d[e][q] = c.d[e];
+                b.vi[e][q] = c.vi[e];
+                b.vj[e][q] = c.vj[e];
+                b.wi[e][q] = c.wi[e];
+                b.wj[e][q] = c.wj[e];
+                b.xi[e][q] = c.xi[e];
+            }
+            b.ri[q] = c.ri;
+            b.rj[q] = c.rj;
+            b.k_n[q] = c.cc.k_n;
+            b.s_n[q] = c.cc.s_n;
+            b.s_t[q] = c.cc.s_t;
+            b.c_n[q] = c.cc.c_n;
+            b.c_t[q] = c.cc.c_t;
+            b.mu_s[q] = c.cc.mu_s;
+        }
+        contact_kernel::hertz_mindlin_block(b, m, dt);
+        for (int q = 0; q < m; ++q) {
+            const Case& c = in[k0 + q];
+            // The scalar path, as the pair loop had it.
+            const double dist = std::sqrt(c.d.squaredNorm());
+            const double delta = c.ri + c.rj - dist;
+            const Vec3 nn = c.d * (1.0 / dist);
+            const double ai = c.ri - 0.5 * delta, aj = c.rj - 0.5 * delta;
+            const Vec3 v_rel = c.vi - c.vj + (ai * c.wi + aj * c.wj).cross(nn);
+            Vec3 xi = c.xi;
+            const HertzMindlinResult hm = hertz_mindlin(c.cc, nn, delta, v_rel, dt, xi);
+            const Vec3 F = -hm.F_n * nn + hm.F_t;
+            const Vec3 tt = nn.cross(hm.F_t);
+            const Vec3 ti = ai * tt, tj = aj * tt;
+            sliding += hm.F_td.isZero(0) && hm.F_n > 0.0;
+            clamped += hm.F_n == 0.0;
+            bool ok = same(b.F_n[q], hm.F_n) && same(b.S_n[q], hm.S_n) && same(b.D_n[q], hm.D_n)
+                      && same(b.E_s[q], hm.E_s);
+            for (int e = 0; e < 3; ++e)
+                ok = ok && same(b.n[e][q], nn[e]) && same(b.xi[e][q], xi[e]) && same(b.F_t[e][q], hm.F_t[e])
+                     && same(b.F_td[e][q], hm.F_td[e]) && same(b.F[e][q], F[e]) && same(b.ti[e][q], ti[e])
+                     && same(b.tj[e][q], tj[e]);
+            if (!ok) {
+                ++mismatches;
+                UNSCOPED_INFO("pair " << k0 + q << " differs: F_n " << b.F_n[q] << " vs " << hm.F_n);
+            }
+        }
+    }
+    CHECK(mismatches == 0);
+    // The cases include sliding contacts and separating ones (F_n = 0).
+    CHECK(sliding > 0);
+    CHECK(clamped > 0);
+    CHECK(sliding + clamped < n);
+}
