@@ -480,11 +480,19 @@ void Simulation::compute_forces(bool kick)
 #else
     const bool serial = true;
 #endif
-    if (serial)
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            p.f[i] = p.mass[i] * g + p.f_ext[i];
-            p.torque[i] = p.t_ext[i];
+    if (serial) {
+        // Raw pointers: Eigen's vector stores may alias anything, so the
+        // vectors' own pointers would be reloaded after each one.
+        Vec3* const f = p.f.data();
+        Vec3* const t = p.torque.data();
+        const Vec3* const fe = p.f_ext.data();
+        const Vec3* const te = p.t_ext.data();
+        const double* const mass = p.mass.data();
+        for (std::size_t i = 0, n = p.size(); i < n; ++i) {
+            f[i] = mass[i] * g + fe[i];
+            t[i] = te[i];
         }
+    }
 
     pair_forces(serial);
 
@@ -758,12 +766,26 @@ void Simulation::pair_forces(bool serial)
         ck::PairBlock b;
         long pair_of[ck::kBlock];
         int m = 0;
+        // Raw pointers: byte stores (pair_touch_) and Eigen's vector stores
+        // may alias anything, so the vectors' own pointers would be reloaded
+        // after each one.
+        const Pair* const pr = pairs_.data();
+        const Vec3* const x = p.x.data();
+        const Vec3* const v = p.v.data();
+        const Vec3* const w = p.omega.data();
+        const double* const rad = p.radius.data();
+        const ContactCoeffs* const ccs = pair_cc_.data();
+        Vec3* const xis = pair_xi_.data();
+        Vec3* const mrs = pair_mr_.data();
+        std::uint8_t* const touch = pair_touch_.data();
+        Vec3* const fp = p.f.data();
+        Vec3* const tp = p.torque.data();
         auto flush = [&]() {
             ck::hertz_mindlin_block(b, m, dt);
             for (int q = 0; q < m; ++q) {
                 const long k = pair_of[q];
-                const Index i = pairs_[k].i, j = pairs_[k].j;
-                pair_xi_[k] = Vec3(b.xi[0][q], b.xi[1][q], b.xi[2][q]);
+                const Index i = pr[k].i, j = pr[k].j;
+                xis[k] = Vec3(b.xi[0][q], b.xi[1][q], b.xi[2][q]);
                 const Vec3 F(b.F[0][q], b.F[1][q], b.F[2][q]);
                 Vec3 ti(b.ti[0][q], b.ti[1][q], b.ti[2][q]), tj(b.tj[0][q], b.tj[1][q], b.tj[2][q]);
                 if (tally) {
@@ -793,10 +815,10 @@ void Simulation::pair_forces(bool serial)
                     }
                 }
                 if (serial) {
-                    p.f[i] += F;
-                    p.f[j] -= F;
-                    p.torque[i] += ti;
-                    p.torque[j] += tj;
+                    fp[i] += F;
+                    fp[j] -= F;
+                    tp[i] += ti;
+                    tp[j] += tj;
                 } else {
                     pair_f_[k] = F;
                     pair_ti_[k] = ti;
@@ -805,17 +827,6 @@ void Simulation::pair_forces(bool serial)
             }
             m = 0;
         };
-        // Raw pointers: a byte store (pair_touch_) may alias anything, so
-        // the vectors' own pointers would be reloaded after each one.
-        const Pair* pr = pairs_.data();
-        const Vec3* x = p.x.data();
-        const Vec3* v = p.v.data();
-        const Vec3* w = p.omega.data();
-        const double* rad = p.radius.data();
-        const ContactCoeffs* ccs = pair_cc_.data();
-        Vec3* xis = pair_xi_.data();
-        Vec3* mrs = pair_mr_.data();
-        std::uint8_t* touch = pair_touch_.data();
 #pragma omp for schedule(static) nowait
         for (long c = 0; c < nchunks; ++c) {
             const long k_end = std::min(np, (c + 1) * chunk);
@@ -1019,30 +1030,44 @@ void Simulation::step()
     // First half-kick, drift and rotation; the displacement check for the
     // neighbour lists rides along. q(t+dt) = dq q with
     // dq = (cos(|w| dt/2), sin(|w| dt/2) w/|w|).
+    // Raw pointers: Eigen's vector stores may alias anything, so the
+    // vectors' own pointers would be reloaded after each one.
+    Vec3* const X = p.x.data();
+    Vec3* const V = p.v.data();
+    Vec3* const W = p.omega.data();
+    Quat* const Q = p.q.data();
+    const Vec3* const F = p.f.data();
+    const Vec3* const T = p.torque.data();
+    const Vec3* const FE = p.f_ext.data();
+    const Vec3* const TE = p.t_ext.data();
+    const double* const IM = inv_mass_.data();
+    const double* const II = inv_inertia_.data();
+    const std::uint8_t* const fixed = p.fixed.data();
+    const Vec3* const X0 = x0.size() == n ? x0.data() : nullptr;
 #pragma omp parallel for schedule(static) reduction(| : moved_far)
     for (long blk = 0; blk < nblocks; ++blk) {
         double ext = 0.0;
         const std::size_t i_end = std::min(n, (blk + 1) * block_);
         for (std::size_t i = blk * block_; i < i_end; ++i) {
-            if (p.fixed[i]) {
-                p.x[i] += dt * p.v[i];
+            if (fixed[i]) {
+                X[i] += dt * V[i];
             } else {
-                p.v[i] += (h * inv_mass_[i]) * p.f[i];
-                p.omega[i] += (h * inv_inertia_[i]) * p.torque[i];
-                ext += (p.f_ext[i].dot(p.v[i]) + p.t_ext[i].dot(p.omega[i])) * h;
-                p.x[i] += dt * p.v[i];
-                const double x2 = p.omega[i].squaredNorm() * (h * h);
+                V[i] += (h * IM[i]) * F[i];
+                W[i] += (h * II[i]) * T[i];
+                ext += (FE[i].dot(V[i]) + TE[i].dot(W[i])) * h;
+                X[i] += dt * V[i];
+                const double x2 = W[i].squaredNorm() * (h * h);
                 if (x2 > 0.0) {
                     double c, sc;
                     cos_sinc(x2, c, sc);
-                    const Vec3 u = (sc * h) * p.omega[i];
+                    const Vec3 u = (sc * h) * W[i];
                     const Quat dq(c, u.x(), u.y(), u.z());
-                    Quat q = dq * p.q[i];
+                    Quat q = dq * Q[i];
                     q.coeffs() *= 1.5 - 0.5 * q.coeffs().squaredNorm();  // |q| = 1 to first order
-                    p.q[i] = q;
+                    Q[i] = q;
                 }
             }
-            if (i < x0.size() && !((p.x[i] - x0[i]).squaredNorm() <= lim2)) moved_far |= 1;  // NaN too
+            if (X0 && !((X[i] - X0[i]).squaredNorm() <= lim2)) moved_far |= 1;  // NaN too
         }
         block_work_[blk] = ext;
     }
