@@ -30,12 +30,10 @@ using namespace dem;
 // t = 0 included), without running it.
 int check_time_step(Simulation& sim)
 {
-    // Start with a step the guard accepts (the report does not depend on
-    // it), so that a too-large one is reported rather than refused.
+    // prepare(): the set-up without the guard, so that a too-large step is
+    // reported rather than refused.
+    sim.prepare();
     const double dt = sim.settings.time_step;
-    sim.settings.time_step = 1e-300;
-    sim.initialise();
-    sim.settings.time_step = dt;
     const TimeStepReport r = sim.time_step_report();
     auto line = [](const char* name, const TimeStepLimit& l) {
         std::cout << "  " << name << l.value << " s";

@@ -50,7 +50,7 @@ std::vector<std::string> Simulation::wall_names() const
     return n;
 }
 
-void Simulation::initialise()
+void Simulation::prepare()
 {
     const std::size_t n = particles.size();
     if (materials.size() == 0) throw InputError("no materials are defined");
@@ -117,9 +117,14 @@ void Simulation::initialise()
     block_work_.assign(nblocks, 0.0);
     block_tally_.assign(nblocks * 5, 0.0);
     wall_loads_.assign(nw, WallLoad{});
-    initialised_ = true;
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
-    check_time_step();
+}
+
+void Simulation::initialise()
+{
+    prepare();
+    check_time_step();  // once: create_bonds() checks only after initialisation
+    initialised_ = true;
     rebuild_lists();
     compute_forces(false);
     check_finite();

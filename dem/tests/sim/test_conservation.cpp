@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <omp.h>
 #include <random>
+#include <sstream>
 
 using namespace dem;
 
@@ -224,6 +226,36 @@ TEST_CASE("Input guards: time step, radius, NaN, missing interaction", "[sim]")
         s.settings.time_step = 5e-6;  // below the Rayleigh limit, above the bond limit
         CHECK_THROWS_WITH(s.initialise(), Catch::Contains("bond limit") && Catch::Contains("bond type 'm-m'")
                                               && Catch::Contains("time.allow_unsafe"));
+    }
+    SECTION("an allowed unsafe time step warns once, and prepare() alone does not check it")
+    {
+        auto make = [] {
+            Simulation s = gas(8, 1.0, 0.0, false, 1, true);
+            s.settings.time_step = 5e-6;  // above the bond limit
+            s.settings.allow_unsafe_time_step = true;
+            return s;
+        };
+        auto warnings = [](const std::string& w) {
+            std::size_t count = 0;
+            for (std::size_t at = w.find("warning: time.step"); at != std::string::npos;
+                 at = w.find("warning: time.step", at + 1))
+                ++count;
+            return count;
+        };
+        std::ostringstream err_prepare, err_init;
+        std::streambuf* old = std::cerr.rdbuf(err_prepare.rdbuf());
+        Simulation a = make();
+        a.prepare();  // forms the bonds, no guard
+        std::cerr.rdbuf(err_init.rdbuf());
+        Simulation b = make();
+        b.initialise();  // forms the bonds, then the guard once
+        std::cerr.rdbuf(old);
+        CHECK(a.bonds.size() > 0);
+        CHECK(a.bonds.size() == b.bonds.size());
+        CHECK(a.time_step_report().allowed == b.time_step_report().allowed);
+        CHECK(a.time_step_report().allowed < 5e-6);
+        CHECK(warnings(err_prepare.str()) == 0);
+        CHECK(warnings(err_init.str()) == 1);
     }
     SECTION("a time step above the Rayleigh step is refused, naming the material")
     {

@@ -154,8 +154,13 @@ public:
     std::vector<MeshWall> meshes;
     SimulationSettings settings;
 
-    /// Validates the input, derives masses and pair constants, checks the
-    /// time step, builds the neighbour lists and evaluates the first forces.
+    /// Validates the input, derives masses and pair constants, and forms the
+    /// bonds due at the start; no time-step guard and no forces. After it,
+    /// time_step_report() describes the case as it starts (clamdem run
+    /// --check). initialise() calls it.
+    void prepare();
+    /// prepare(), then checks the time step, builds the neighbour lists and
+    /// evaluates the first forces.
     void initialise();
     /// Advances one step dt (forming bonds when their time has come).
     void step();
