@@ -29,11 +29,14 @@ target_compile_options(clamdem PRIVATE ${CLAMDEM_WARNINGS})
 # Bit-reproducible physics: no fused multiply-add contraction differences
 # between code paths, no fast-math.
 target_compile_options(clamdem PUBLIC -ffp-contract=off)
-# No errno from sqrt and no FP-exception flags to preserve: neither changes a
-# value (IEEE results are the same), and both let the compiler turn the
-# branch-free kernels into vector code (a sqrt that may set errno, or a
-# select whose arms may raise a flag, is a branch).
-target_compile_options(clamdem PRIVATE -fno-math-errno -fno-trapping-math)
+# No errno from sqrt: it changes no value (IEEE results are the same), and a
+# sqrt that may set errno is a branch, which keeps a loop scalar. The
+# floating-point exception semantics stay (-ftrapping-math, GCC's default):
+# OpenFOAM runs with invalid operations, division by zero and overflow
+# trapped (sigFpe), so the kernels' selects give every discarded arm a safe
+# operand, and the compiler must not drop those guards. The kernels
+# vectorise as well with it.
+target_compile_options(clamdem PRIVATE -fno-math-errno)
 # The vector passes of the bond kernel (src/bond/bond_block.cpp) and of the
 # contact kernel (src/contact/contact_block.cpp) use the widest vectors of the
 # build machine. Only those files, which include no Eigen: with contraction

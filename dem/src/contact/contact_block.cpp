@@ -41,8 +41,10 @@ void hertz_mindlin_block(PairBlock& b, int m, double dt)
         const double len2 = xx * xx + xy * xy + xz * xz;
         const double px = xx - xn * nx, py = xy - xn * ny, pz = xz - xn * nz;
         const double new2 = px * px + py * py + pz * pz;
-        const double g = std::sqrt(len2 / new2);
         const bool turn = xn != 0.0, scale = turn & (new2 > 0.0);
+        // The arms of each select are computed on every lane, so each must be
+        // finite there: OpenFOAM traps invalid operations and division by 0.
+        const double g = std::sqrt(len2 / (scale ? new2 : 1.0));
         xx = scale ? px * g : (turn ? px : xx);
         xy = scale ? py * g : (turn ? py : xy);
         xz = scale ? pz * g : (turn ? pz : xz);
@@ -60,9 +62,10 @@ void hertz_mindlin_block(PairBlock& b, int m, double dt)
         const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
         const double limit = b.mu_s[q] * Fn;
         const bool slip = ft2 > limit * limit;
-        const double cap = limit / std::sqrt(ft2);
+        const double cap = limit / std::sqrt(slip ? ft2 : 1.0);
         const double cx = ftx * cap, cy = fty * cap, cz = ftz * cap;
-        const double sxx = -(cx + c_t * vtx) / S_t, sxy = -(cy + c_t * vty) / S_t, sxz = -(cz + c_t * vtz) / S_t;
+        const double St_s = slip ? S_t : 1.0;
+        const double sxx = -(cx + c_t * vtx) / St_s, sxy = -(cy + c_t * vty) / St_s, sxz = -(cz + c_t * vtz) / St_s;
         ftx = slip ? cx : ftx;
         fty = slip ? cy : fty;
         ftz = slip ? cz : ftz;

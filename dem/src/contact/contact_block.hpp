@@ -16,7 +16,10 @@
 // hertz_mindlin() (the library is built without FMA contraction), and the
 // branches of the scalar code are selects between values computed on every
 // lane. So the results are the same bits as hertz_mindlin(), whatever the
-// block, the vector width or the thread count.
+// block, the vector width or the thread count. The arms of each select are
+// finite on every lane (a division or root of the discarded arm gets a safe
+// operand), so the pass raises no floating-point exception: OpenFOAM traps
+// invalid operations, division by zero and overflow.
 namespace dem::contact_kernel {
 
 // Pairs per block: the block's scratch (about 34 kB) stays in L1/L2.

@@ -5,7 +5,11 @@
 #include "../../src/contact/contact_block.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
 
+#include "../support.hpp"
+
 #include <catch2/catch.hpp>
+#include <cfenv>
+#include <omp.h>
 #include <random>
 
 using namespace dem;
@@ -118,4 +122,66 @@ TEST_CASE("The contact block kernel gives the scalar Hertz-Mindlin result to the
     CHECK(sliding > 0);
     CHECK(clamped > 0);
     CHECK(sliding + clamped < n);
+}
+
+TEST_CASE("The force kernels raise no floating-point exception (OpenFOAM traps them)", "[contact][sim]")
+{
+    // The flags are per thread: one thread, so that every kernel runs here.
+    omp_set_num_threads(1);
+    const int traps = FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW;  // those OpenFOAM's sigFpe enables
+    std::feclearexcept(FE_ALL_EXCEPT);
+    // The block kernel on new contacts without tangential motion (xi = 0,
+    // F_t = 0), beside the random cases.
+    std::vector<Case> in = cases(contact_kernel::kBlock);
+    for (int q = 0; q < 8; ++q) {
+        Case& c = in[q];
+        c.xi = Vec3::Zero();
+        c.wi = c.wj = Vec3::Zero();
+        c.vj = c.vi + c.d.normalized() * 0.1 * (q - 4);  // head-on, approaching or separating
+    }
+    contact_kernel::PairBlock b;
+    for (int q = 0; q < contact_kernel::kBlock; ++q) {
+        const Case& c = in[q];
+        for (int e = 0; e < 3; ++e) {
+            b.d[e][q] = c.d[e];
+            b.vi[e][q] = c.vi[e];
+            b.vj[e][q] = c.vj[e];
+            b.wi[e][q] = c.wi[e];
+            b.wj[e][q] = c.wj[e];
+            b.xi[e][q] = c.xi[e];
+        }
+        b.ri[q] = c.ri;
+        b.rj[q] = c.rj;
+        b.k_n[q] = c.cc.k_n;
+        b.s_n[q] = c.cc.s_n;
+        b.s_t[q] = c.cc.s_t;
+        b.c_n[q] = c.cc.c_n;
+        b.c_t[q] = c.cc.c_t;
+        b.mu_s[q] = c.cc.mu_s;
+    }
+    contact_kernel::hertz_mindlin_block(b, contact_kernel::kBlock, 1e-7);
+    const int after_block = std::fetestexcept(traps);
+    // A whole run: touching and bonded particles at rest, rolling resistance,
+    // a floor; then a push, so that contacts open, slide and bonds turn.
+    Simulation s;
+    test::one_material(s, 2600, 1e8, 0.3, 0.4, 0.5, 0.05);
+    s.settings.rolling_law = "constant_directional_torque";
+    const double r = 0.5e-3;
+    Id id = 1;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 3; ++k) s.particles.add(id++, 0, Vec3(i, j, k + 0.6) * (1.999 * r), r, 1.1 * r);
+    s.bond_types.push_back(test::bond_type(1e11, 5e10, 2e5, 2e5));
+    s.settings.form_bonds = true;
+    s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+    s.settings.time_step = 5e-8;
+    s.initialise();
+    for (int k = 0; k < 200; ++k) s.step();
+    for (auto& v : s.particles.v) v = Vec3(1.5, 0.5, -4.0);
+    for (int k = 0; k < 2000; ++k) s.step();
+    const int after_run = std::fetestexcept(traps);
+    omp_set_num_threads(omp_get_num_procs());
+    CHECK(after_block == 0);
+    CHECK(after_run == 0);
+    CHECK(s.break_events().size() > 0);  // the run did break bonds
 }
