@@ -59,6 +59,30 @@ std::vector<Case> cases(int n)
 
 bool same(double a, double b) { return a == b || (a != a && b != b); }
 
+// The block's inputs from cases k0 .. k0 + m - 1, as the pair loop packs them.
+void fill(contact_kernel::PairBlock& b, const std::vector<Case>& in, int k0, int m)
+{
+    for (int q = 0; q < m; ++q) {
+        const Case& c = in[k0 + q];
+        for (int e = 0; e < 3; ++e) {
+            b.d[e][q] = c.d[e];
+            b.vi[e][q] = c.vi[e];
+            b.vj[e][q] = c.vj[e];
+            b.wi[e][q] = c.wi[e];
+            b.wj[e][q] = c.wj[e];
+            b.xi[e][q] = c.xi[e];
+        }
+        b.ri[q] = c.ri;
+        b.rj[q] = c.rj;
+        b.k_n[q] = c.cc.k_n;
+        b.s_n[q] = c.cc.s_n;
+        b.s_t[q] = c.cc.s_t;
+        b.c_n[q] = c.cc.c_n;
+        b.c_t[q] = c.cc.c_t;
+        b.mu_s[q] = c.cc.mu_s;
+    }
+}
+
 }  // namespace
 
 TEST_CASE("The contact block kernel gives the scalar Hertz-Mindlin result to the bit", "[contact]")
@@ -70,25 +94,7 @@ TEST_CASE("The contact block kernel gives the scalar Hertz-Mindlin result to the
     for (int k0 = 0; k0 < n; k0 += contact_kernel::kBlock) {
         const int m = std::min(contact_kernel::kBlock, n - k0);
         contact_kernel::PairBlock b;
-        for (int q = 0; q < m; ++q) {
-            const Case& c = in[k0 + q];
-            for (int e = 0; e < 3; ++e) {
-                b.d[e][q] = c.d[e];
-                b.vi[e][q] = c.vi[e];
-                b.vj[e][q] = c.vj[e];
-                b.wi[e][q] = c.wi[e];
-                b.wj[e][q] = c.wj[e];
-                b.xi[e][q] = c.xi[e];
-            }
-            b.ri[q] = c.ri;
-            b.rj[q] = c.rj;
-            b.k_n[q] = c.cc.k_n;
-            b.s_n[q] = c.cc.s_n;
-            b.s_t[q] = c.cc.s_t;
-            b.c_n[q] = c.cc.c_n;
-            b.c_t[q] = c.cc.c_t;
-            b.mu_s[q] = c.cc.mu_s;
-        }
+        fill(b, in, k0, m);
         contact_kernel::hertz_mindlin_block(b, m, dt);
         for (int q = 0; q < m; ++q) {
             const Case& c = in[k0 + q];
@@ -140,25 +146,7 @@ TEST_CASE("The force kernels raise no floating-point exception (OpenFOAM traps t
         c.vj = c.vi + c.d.normalized() * 0.1 * (q - 4);  // head-on, approaching or separating
     }
     contact_kernel::PairBlock b;
-    for (int q = 0; q < contact_kernel::kBlock; ++q) {
-        const Case& c = in[q];
-        for (int e = 0; e < 3; ++e) {
-            b.d[e][q] = c.d[e];
-            b.vi[e][q] = c.vi[e];
-            b.vj[e][q] = c.vj[e];
-            b.wi[e][q] = c.wi[e];
-            b.wj[e][q] = c.wj[e];
-            b.xi[e][q] = c.xi[e];
-        }
-        b.ri[q] = c.ri;
-        b.rj[q] = c.rj;
-        b.k_n[q] = c.cc.k_n;
-        b.s_n[q] = c.cc.s_n;
-        b.s_t[q] = c.cc.s_t;
-        b.c_n[q] = c.cc.c_n;
-        b.c_t[q] = c.cc.c_t;
-        b.mu_s[q] = c.cc.mu_s;
-    }
+    fill(b, in, 0, contact_kernel::kBlock);
     contact_kernel::hertz_mindlin_block(b, contact_kernel::kBlock, 1e-7);
     const int after_block = std::fetestexcept(traps);
     // A whole run: touching and bonded particles at rest, rolling resistance,
