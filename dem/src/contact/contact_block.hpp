@@ -22,7 +22,7 @@
 // invalid operations, division by zero and overflow.
 namespace dem::contact_kernel {
 
-// Pairs per block: the block's scratch (about 34 kB) stays in L1/L2.
+// Pairs per block: the block's scratch (48 doubles a pair, 24.6 kB) stays in L1.
 constexpr int kBlock = 64;
 
 struct PairBlock {
