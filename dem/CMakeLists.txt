@@ -37,16 +37,17 @@ target_compile_options(clamdem PUBLIC -ffp-contract=off)
 # operand, and the compiler must not drop those guards. The kernels
 # vectorise as well with it.
 target_compile_options(clamdem PRIVATE -fno-math-errno)
-# The vector passes of the bond kernel (src/bond/bond_block.cpp) and of the
-# contact kernel (src/contact/contact_block.cpp) use the widest vectors of the
+# The vector passes of the bond kernel (src/bond/bond_block.cpp), of the
+# contact kernel (src/contact/contact_block.cpp) and of the first half-step
+# (src/sim/drift_block.cpp) use the widest vectors of the
 # build machine. Only those files, which include no Eigen: with contraction
 # off their vector code gives the same bits as a
 # generic build; elsewhere -march=native would let Eigen's own packet code
 # (3x3 products, the study's dense algebra) use FMA and change bits, and an
 # inline function compiled both ways could be merged by the linker.
-option(CLAMDEM_NATIVE "Compile the vector passes of the bond and contact kernels for the build machine's CPU (-march=native)" ON)
+option(CLAMDEM_NATIVE "Compile the vector passes of the bond, contact and drift kernels for the build machine's CPU (-march=native)" ON)
 if(CLAMDEM_NATIVE)
-    set_source_files_properties(src/bond/bond_block.cpp src/contact/contact_block.cpp
+    set_source_files_properties(src/bond/bond_block.cpp src/contact/contact_block.cpp src/sim/drift_block.cpp
                                 PROPERTIES COMPILE_OPTIONS -march=native)
 endif()
 # Calls inside the shared library bind locally (no PLT), so the force kernels

@@ -8,10 +8,16 @@
 
 namespace dem::contact_kernel {
 
-void hertz_mindlin_block(PairBlock& b, int m, double dt)
+namespace {
+
+template <bool detail>
+void block_pass(PairBlock& b, int m, double dt, const double* coeffs)
 {
 #pragma omp simd
     for (int q = 0; q < m; ++q) {
+        const int c0 = kCoeffs * b.cc[q];
+        const double k_n = coeffs[c0], s_n = coeffs[c0 + 1], s_t = coeffs[c0 + 2], c_n = coeffs[c0 + 3],
+                     c_tq = coeffs[c0 + 4], mu_s = coeffs[c0 + 5];
         const double dx = b.d[0][q], dy = b.d[1][q], dz = b.d[2][q];
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         const double delta = b.ri[q] + b.rj[q] - dist;
@@ -22,16 +28,16 @@ void hertz_mindlin_block(PairBlock& b, int m, double dt)
         const double sx = ai * b.wi[0][q] + aj * b.wj[0][q];
         const double sy = ai * b.wi[1][q] + aj * b.wj[1][q];
         const double sz = ai * b.wi[2][q] + aj * b.wj[2][q];
-        const double vx = (b.vi[0][q] - b.vj[0][q]) + (sy * nz - sz * ny);
-        const double vy = (b.vi[1][q] - b.vj[1][q]) + (sz * nx - sx * nz);
-        const double vz = (b.vi[2][q] - b.vj[2][q]) + (sx * ny - sy * nx);
+        const double vx = b.dv[0][q] + (sy * nz - sz * ny);
+        const double vy = b.dv[1][q] + (sz * nx - sx * nz);
+        const double vz = b.dv[2][q] + (sx * ny - sy * nx);
 
         // Normal: F_n = max(0, k_n delta^3/2 + c_n delta^1/4 v_n).
         const double sqrt_d = std::sqrt(delta);
         const double q_d = std::sqrt(sqrt_d);
         const double vn = vx * nx + vy * ny + vz * nz;  // > 0: approaching
-        const double fe = b.k_n[q] * delta * sqrt_d;
-        const double fn = fe + b.c_n[q] * q_d * vn;
+        const double fe = k_n * delta * sqrt_d;
+        const double fn = fe + c_n * q_d * vn;
         const double Fn = fn > 0.0 ? fn : 0.0;
         const double vtx = vx - vn * nx, vty = vy - vn * ny, vtz = vz - vn * nz;
 
@@ -53,14 +59,14 @@ void hertz_mindlin_block(PairBlock& b, int m, double dt)
         xz += vtz * dt;
 
         // Tangential: F_t = -S_t xi - c_t v_t, capped at mu_s F_n.
-        const double S_t = b.s_t[q] * sqrt_d;
-        const double c_t = b.c_t[q] * q_d;
+        const double S_t = s_t * sqrt_d;
+        const double c_t = c_tq * q_d;
         const double mct = -c_t;
         double ftdx = mct * vtx, ftdy = mct * vty, ftdz = mct * vtz;
         const double mst = -S_t;
         double ftx = mst * xx - c_t * vtx, fty = mst * xy - c_t * vty, ftz = mst * xz - c_t * vtz;
         const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-        const double limit = b.mu_s[q] * Fn;
+        const double limit = mu_s * Fn;
         const bool slip = ft2 > limit * limit;
         const double cap = limit / std::sqrt(slip ? ft2 : 1.0);
         const double cx = ftx * cap, cy = fty * cap, cz = ftz * cap;
@@ -79,19 +85,21 @@ void hertz_mindlin_block(PairBlock& b, int m, double dt)
         b.xi[0][q] = xx;
         b.xi[1][q] = xy;
         b.xi[2][q] = xz;
-        b.n[0][q] = nx;
-        b.n[1][q] = ny;
-        b.n[2][q] = nz;
-        b.F_n[q] = Fn;
-        b.S_n[q] = b.s_n[q] * sqrt_d;
-        b.D_n[q] = Fn - fe;
-        b.E_s[q] = 0.5 * S_t * (xx * xx + xy * xy + xz * xz);
-        b.F_t[0][q] = ftx;
-        b.F_t[1][q] = fty;
-        b.F_t[2][q] = ftz;
-        b.F_td[0][q] = ftdx;
-        b.F_td[1][q] = ftdy;
-        b.F_td[2][q] = ftdz;
+        if (detail) {
+            b.n[0][q] = nx;
+            b.n[1][q] = ny;
+            b.n[2][q] = nz;
+            b.F_n[q] = Fn;
+            b.S_n[q] = s_n * sqrt_d;
+            b.D_n[q] = Fn - fe;
+            b.E_s[q] = 0.5 * S_t * (xx * xx + xy * xy + xz * xz);
+            b.F_t[0][q] = ftx;
+            b.F_t[1][q] = fty;
+            b.F_t[2][q] = ftz;
+            b.F_td[0][q] = ftdx;
+            b.F_td[1][q] = ftdy;
+            b.F_td[2][q] = ftdz;
+        }
         // Loads: F = -F_n n + F_t on i; torques a (n x F_t).
         const double mfn = -Fn;
         b.F[0][q] = mfn * nx + ftx;
@@ -105,6 +113,16 @@ void hertz_mindlin_block(PairBlock& b, int m, double dt)
         b.tj[1][q] = aj * ty;
         b.tj[2][q] = aj * tz;
     }
+}
+
+}  // namespace
+
+void hertz_mindlin_block(PairBlock& b, int m, double dt, const double* coeffs, bool detail)
+{
+    if (detail)
+        block_pass<true>(b, m, dt, coeffs);
+    else
+        block_pass<false>(b, m, dt, coeffs);
 }
 
 }  // namespace dem::contact_kernel

@@ -248,6 +248,9 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     }
     in.varr(plane_xi_, n * planes.size(), "plane histories");
     in.varr(plane_mr_, n * planes.size(), "plane rolling histories");
+    plane_hist_.assign(n * planes.size(), 0);
+    for (std::size_t e = 0; e < plane_hist_.size(); ++e)
+        plane_hist_[e] = !(plane_xi_[e].isZero(0) && plane_mr_[e].isZero(0));
     const auto nm = in.get<std::uint64_t>();
     if (nm != meshes.size()) throw InputError(file.string() + ": checkpoint mesh count differs from the model's");
     for (auto& mc : mesh_cand_) {

@@ -4,10 +4,12 @@
 #include "dem/contact/hertz_mindlin.hpp"
 
 #include "src/contact/contact_block.hpp"
+#include "src/sim/drift_block.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <iostream>
 #include <limits>
 #ifdef _OPENMP
@@ -106,6 +108,7 @@ void Simulation::prepare()
     for (auto& m : meshes) m.move_to(time_);
     plane_xi_.assign(n * planes.size(), Vec3::Zero());
     plane_mr_.assign(n * planes.size(), Vec3::Zero());
+    plane_hist_.assign(n * planes.size(), 0);
     mesh_cand_.assign(meshes.size(), MeshCandidates{});
     mesh_extent_.assign(meshes.size(), 0.0);
     for (std::size_t m = 0; m < meshes.size(); ++m)
@@ -319,19 +322,12 @@ void Simulation::rebuild_lists()
     pair_f_.resize(np);
     pair_ti_.resize(np);
     pair_tj_.resize(np);
-    pair_cc_.resize(np);
     pair_dn_.resize(np);
     pair_es_.resize(np);
     pair_ft_.resize(np);
     pair_ftd_.resize(np);
     pair_m_.resize(np);
-    for (std::size_t k = 0; k < np; ++k) {
-        const Index i = pairs_[k].i, j = pairs_[k].j;
-        const auto& p = particles;
-        pair_cc_[k] = contact_coeffs(materials.pair(p.material[i], p.material[j]),
-                                     p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
-                                     p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));
-    }
+    set_pair_coeffs();
     {
         const auto& id = particles.id;
         std::size_t o = 0;
@@ -421,6 +417,56 @@ void Simulation::rebuild_lists()
     }
     mesh_time_at_build_ = time_;
     tracker_.reset(particles.x);
+}
+
+void Simulation::set_pair_coeffs()
+{
+    // Particles of the same material, radius and mass share a class. With
+    // few classes the table holds the constants of each pair of classes, so
+    // the pair loop reads them from a table in L1 instead of 48 bytes per
+    // pair from memory; otherwise it holds one entry per pair. The entries
+    // are the same values either way: contact_coeffs of the same inputs.
+    constexpr int max_classes = 8;
+    const ParticleStore& p = particles;
+    const std::size_t n = p.size(), np = pairs_.size();
+    auto coeffs = [&](Index i, Index j) {
+        return contact_coeffs(materials.pair(p.material[i], p.material[j]),
+                              p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                              p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));
+    };
+    Index rep[max_classes];
+    int nc = 0;
+    particle_class_.resize(n);
+    for (std::size_t i = 0; i < n && nc <= max_classes; ++i) {
+        int c = 0;
+        while (c < nc && !(p.material[rep[c]] == p.material[i] && p.radius[rep[c]] == p.radius[i]
+                           && p.mass[rep[c]] == p.mass[i]))
+            ++c;
+        if (c == nc) {
+            if (nc == max_classes) {
+                nc = max_classes + 1;  // too many: one entry per pair
+                break;
+            }
+            rep[nc++] = static_cast<Index>(i);
+        }
+        particle_class_[i] = c;
+    }
+    pair_cidx_.resize(np);
+    if (nc <= max_classes) {
+        coeff_table_.resize(static_cast<std::size_t>(nc) * nc);
+        for (int a = 0; a < nc; ++a)
+            for (int b = 0; b < nc; ++b) coeff_table_[a * nc + b] = coeffs(rep[a], rep[b]);
+        for (std::size_t k = 0; k < np; ++k)
+            pair_cidx_[k] = particle_class_[pairs_[k].i] * nc + particle_class_[pairs_[k].j];
+    } else {
+        if (np > static_cast<std::size_t>(std::numeric_limits<int>::max() / contact_kernel::kCoeffs))
+            throw StateError("too many contact pairs for the pair kernel's index (" + std::to_string(np) + ")");
+        coeff_table_.resize(np);
+        for (std::size_t k = 0; k < np; ++k) {
+            coeff_table_[k] = coeffs(pairs_[k].i, pairs_[k].j);
+            pair_cidx_[k] = static_cast<int>(k);
+        }
+    }
 }
 
 namespace {
@@ -583,14 +629,19 @@ void Simulation::compute_forces(bool kick)
                 const PlaneWall& pl = planes[w];
                 Vec3& xi = plane_xi_[i * npl + w];
                 Vec3& mr = plane_mr_[i * npl + w];
+                std::uint8_t& hist = plane_hist_[i * npl + w];
                 const Vec3 pt = pl.point(t_now);
                 const double s = (p.x[i] - pt).dot(pl.normal);
                 const double delta = r - s;
                 if (!(delta > 0.0)) {
-                    xi.setZero();
-                    mr.setZero();
+                    if (hist) {  // clear the history once, not on every step apart
+                        xi.setZero();
+                        mr.setZero();
+                        hist = 0;
+                    }
                     continue;
                 }
+                hist = 1;
                 const Vec3 nrm = -pl.normal;  // from particle to wall
                 const double ai = r - delta;  // contact point on the plane
                 const Vec3 v_rel = p.v[i] + ai * p.omega[i].cross(nrm) - pl.velocity;
@@ -760,6 +811,15 @@ void Simulation::pair_forces(bool serial)
     const long np = static_cast<long>(pairs_.size());
     const double dt = settings.time_step;
     const RollingLaw* roll = rolling_.get();
+    // The kernel's per-lane results (normal, F_n, F_t, ...) are wanted by the
+    // rolling laws and the tally only.
+    const bool detail = tally || roll != nullptr;
+    static_assert(sizeof(ContactCoeffs) == ck::kCoeffs * sizeof(double) && offsetof(ContactCoeffs, k_n) == 0
+                      && offsetof(ContactCoeffs, s_n) == 8 && offsetof(ContactCoeffs, s_t) == 16
+                      && offsetof(ContactCoeffs, c_n) == 24 && offsetof(ContactCoeffs, c_t) == 32
+                      && offsetof(ContactCoeffs, mu_s) == 40,
+                  "ContactCoeffs must be the kernel's six doubles k_n, s_n, s_t, c_n, c_t, mu_s");
+    const double* const coeffs = reinterpret_cast<const double*>(coeff_table_.data());
     // The pairs in contact, in pair order, fill blocks for the vector kernel
     // (contact_block.hpp); each full block is computed and then committed:
     // the new spring, the rolling torque (scalar: the laws are virtual) and
@@ -769,7 +829,6 @@ void Simulation::pair_forces(bool serial)
 #pragma omp parallel if (!serial)
     {
         ck::PairBlock b;
-        long pair_of[ck::kBlock];
         int m = 0;
         // Raw pointers: byte stores (pair_touch_) and Eigen's vector stores
         // may alias anything, so the vectors' own pointers would be reloaded
@@ -779,16 +838,23 @@ void Simulation::pair_forces(bool serial)
         const Vec3* const v = p.v.data();
         const Vec3* const w = p.omega.data();
         const double* const rad = p.radius.data();
-        const ContactCoeffs* const ccs = pair_cc_.data();
+        const int* const cidx = pair_cidx_.data();
         Vec3* const xis = pair_xi_.data();
         Vec3* const mrs = pair_mr_.data();
         std::uint8_t* const touch = pair_touch_.data();
         Vec3* const fp = p.f.data();
         Vec3* const tp = p.torque.data();
         auto flush = [&]() {
-            ck::hertz_mindlin_block(b, m, dt);
+            ck::hertz_mindlin_block(b, m, dt, coeffs, detail);
+            // Serial: the loads of a run of pairs with the same i (the list is
+            // sorted by i) are summed onto i's force and torque in registers,
+            // in pair order; j != i, so the terms and their order are those
+            // of adding each one onto fp[i] and tp[i] in turn.
+            Index cur = 0;
+            Vec3 f_cur = Vec3::Zero(), t_cur = Vec3::Zero();
+            bool have = false;
             for (int q = 0; q < m; ++q) {
-                const long k = pair_of[q];
+                const long k = b.pair[q];
                 const Index i = pr[k].i, j = pr[k].j;
                 xis[k] = Vec3(b.xi[0][q], b.xi[1][q], b.xi[2][q]);
                 const Vec3 F(b.F[0][q], b.F[1][q], b.F[2][q]);
@@ -820,15 +886,29 @@ void Simulation::pair_forces(bool serial)
                     }
                 }
                 if (serial) {
-                    fp[i] += F;
+                    if (!have || i != cur) {
+                        if (have) {
+                            fp[cur] = f_cur;
+                            tp[cur] = t_cur;
+                        }
+                        cur = i;
+                        f_cur = fp[i];
+                        t_cur = tp[i];
+                        have = true;
+                    }
+                    f_cur += F;
+                    t_cur += ti;
                     fp[j] -= F;
-                    tp[i] += ti;
                     tp[j] += tj;
                 } else {
                     pair_f_[k] = F;
                     pair_ti_[k] = ti;
                     pair_tj_[k] = tj;
                 }
+            }
+            if (have) {
+                fp[cur] = f_cur;
+                tp[cur] = t_cur;
             }
             m = 0;
         };
@@ -848,24 +928,17 @@ void Simulation::pair_forces(bool serial)
                     continue;
                 }
                 if (!touch[k]) touch[k] = 1;
-                const ContactCoeffs& cc = ccs[k];
                 for (int e = 0; e < 3; ++e) {
                     b.d[e][m] = d[e];
-                    b.vi[e][m] = v[i][e];
-                    b.vj[e][m] = v[j][e];
+                    b.dv[e][m] = v[i][e] - v[j][e];
                     b.wi[e][m] = w[i][e];
                     b.wj[e][m] = w[j][e];
                     b.xi[e][m] = xis[k][e];
                 }
                 b.ri[m] = rad[i];
                 b.rj[m] = rad[j];
-                b.k_n[m] = cc.k_n;
-                b.s_n[m] = cc.s_n;
-                b.s_t[m] = cc.s_t;
-                b.c_n[m] = cc.c_n;
-                b.c_t[m] = cc.c_t;
-                b.mu_s[m] = cc.mu_s;
-                pair_of[m++] = k;
+                b.cc[m] = cidx[k];
+                b.pair[m++] = static_cast<int>(k);
                 if (m == ck::kBlock) flush();
             }
         }
@@ -990,24 +1063,6 @@ void Simulation::record_breaks()
 }
 
 
-namespace {
-
-// cos x and sin(x)/x from x^2, exact to double precision for x^2 < 1e-4
-// (the first omitted terms are below 1e-24); libm beyond.
-inline void cos_sinc(double x2, double& c, double& sc)
-{
-    if (x2 < 1e-4) {
-        c = 1.0 - x2 * (1.0 / 2) * (1.0 - x2 * (1.0 / 12) * (1.0 - x2 * (1.0 / 30) * (1.0 - x2 * (1.0 / 56))));
-        sc = 1.0 - x2 * (1.0 / 6) * (1.0 - x2 * (1.0 / 20) * (1.0 - x2 * (1.0 / 42) * (1.0 - x2 * (1.0 / 72))));
-        return;
-    }
-    const double x = std::sqrt(x2);
-    c = std::cos(x);
-    sc = std::sin(x) / x;
-}
-
-}  // namespace
-
 void Simulation::step()
 {
     if (!initialised_) throw StateError("Simulation::step() called before initialise()");
@@ -1032,49 +1087,28 @@ void Simulation::step()
     const std::vector<Vec3>& x0 = tracker_.reference();
     const long nblocks = static_cast<long>((n + block_ - 1) / block_);
     int moved_far = x0.size() != n || eff_skin <= 0.0;
-    // First half-kick, drift and rotation; the displacement check for the
-    // neighbour lists rides along. q(t+dt) = dq q with
-    // dq = (cos(|w| dt/2), sin(|w| dt/2) w/|w|).
-    // Raw pointers: Eigen's vector stores may alias anything, so the
-    // vectors' own pointers would be reloaded after each one.
-    Vec3* const X = p.x.data();
-    Vec3* const V = p.v.data();
-    Vec3* const W = p.omega.data();
-    Quat* const Q = p.q.data();
-    const Vec3* const F = p.f.data();
-    const Vec3* const T = p.torque.data();
-    const Vec3* const FE = p.f_ext.data();
-    const Vec3* const TE = p.t_ext.data();
-    const double* const IM = inv_mass_.data();
-    const double* const II = inv_inertia_.data();
-    const std::uint8_t* const fixed = p.fixed.data();
-    const Vec3* const X0 = x0.size() == n ? x0.data() : nullptr;
+    // First half-kick, drift and rotation, with the displacement check for
+    // the neighbour lists (src/sim/drift_block.hpp, a vector pass):
+    // q(t+dt) = dq q with dq = (cos(|w| dt/2), sin(|w| dt/2) w/|w|).
+    static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Quat) == 4 * sizeof(double),
+                  "Vec3 and Quat must be packed doubles");
+    drift_kernel::DriftArrays arrays;
+    arrays.x = p.x.data()->data();
+    arrays.v = p.v.data()->data();
+    arrays.w = p.omega.data()->data();
+    arrays.q = p.q.data()->coeffs().data();
+    arrays.f = p.f.data()->data();
+    arrays.t = p.torque.data()->data();
+    arrays.f_ext = p.f_ext.data()->data();
+    arrays.t_ext = p.t_ext.data()->data();
+    arrays.inv_mass = inv_mass_.data();
+    arrays.inv_inertia = inv_inertia_.data();
+    arrays.fixed = p.fixed.data();
+    arrays.x0 = x0.size() == n && n > 0 ? x0.data()->data() : nullptr;
 #pragma omp parallel for schedule(static) reduction(| : moved_far)
     for (long blk = 0; blk < nblocks; ++blk) {
-        double ext = 0.0;
         const std::size_t i_end = std::min(n, (blk + 1) * block_);
-        for (std::size_t i = blk * block_; i < i_end; ++i) {
-            if (fixed[i]) {
-                X[i] += dt * V[i];
-            } else {
-                V[i] += (h * IM[i]) * F[i];
-                W[i] += (h * II[i]) * T[i];
-                ext += (FE[i].dot(V[i]) + TE[i].dot(W[i])) * h;
-                X[i] += dt * V[i];
-                const double x2 = W[i].squaredNorm() * (h * h);
-                if (x2 > 0.0) {
-                    double c, sc;
-                    cos_sinc(x2, c, sc);
-                    const Vec3 u = (sc * h) * W[i];
-                    const Quat dq(c, u.x(), u.y(), u.z());
-                    Quat q = dq * Q[i];
-                    q.coeffs() *= 1.5 - 0.5 * q.coeffs().squaredNorm();  // |q| = 1 to first order
-                    Q[i] = q;
-                }
-            }
-            if (X0 && !((X[i] - X0[i]).squaredNorm() <= lim2)) moved_far |= 1;  // NaN too
-        }
-        block_work_[blk] = ext;
+        block_work_[blk] = drift_kernel::first_half_step(arrays, blk * block_, i_end, dt, lim2, moved_far);
     }
     for (long blk = 0; blk < nblocks; ++blk) work += block_work_[blk];
     time_ += dt;
@@ -1122,7 +1156,7 @@ Energies Simulation::energies() const
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
         const Index i = pairs_[k].i, j = pairs_[k].j;
         const double delta = p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
-        if (delta > 0.0) e.contact_elastic += hertz_mindlin_energy(pair_cc_[k], delta, pair_xi_[k]);
+        if (delta > 0.0) e.contact_elastic += hertz_mindlin_energy(coeff_table_[pair_cidx_[k]], delta, pair_xi_[k]);
     }
     const std::size_t npl = planes.size();
     for (std::size_t i = 0; i < p.size() && initialised_; ++i) {

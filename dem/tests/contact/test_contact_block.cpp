@@ -59,28 +59,33 @@ std::vector<Case> cases(int n)
 
 bool same(double a, double b) { return a == b || (a != a && b != b); }
 
-// The block's inputs from cases k0 .. k0 + m - 1, as the pair loop packs them.
+// The block's inputs from cases k0 .. k0 + m - 1, as the pair loop packs
+// them; lane q's constants are entry k0 + q of coeff_table(in).
 void fill(contact_kernel::PairBlock& b, const std::vector<Case>& in, int k0, int m)
 {
     for (int q = 0; q < m; ++q) {
         const Case& c = in[k0 + q];
         for (int e = 0; e < 3; ++e) {
             b.d[e][q] = c.d[e];
-            b.vi[e][q] = c.vi[e];
-            b.vj[e][q] = c.vj[e];
+            b.dv[e][q] = c.vi[e] - c.vj[e];
             b.wi[e][q] = c.wi[e];
             b.wj[e][q] = c.wj[e];
             b.xi[e][q] = c.xi[e];
         }
         b.ri[q] = c.ri;
         b.rj[q] = c.rj;
-        b.k_n[q] = c.cc.k_n;
-        b.s_n[q] = c.cc.s_n;
-        b.s_t[q] = c.cc.s_t;
-        b.c_n[q] = c.cc.c_n;
-        b.c_t[q] = c.cc.c_t;
-        b.mu_s[q] = c.cc.mu_s;
+        b.cc[q] = k0 + q;
+        b.pair[q] = k0 + q;
     }
+}
+
+// The cases' constants as the kernel's table (k_n, s_n, s_t, c_n, c_t, mu_s per case).
+std::vector<double> coeff_table(const std::vector<Case>& in)
+{
+    std::vector<double> t;
+    for (const Case& c : in)
+        for (double v : {c.cc.k_n, c.cc.s_n, c.cc.s_t, c.cc.c_n, c.cc.c_t, c.cc.mu_s}) t.push_back(v);
+    return t;
 }
 
 }  // namespace
@@ -90,12 +95,15 @@ TEST_CASE("The contact block kernel gives the scalar Hertz-Mindlin result to the
     const double dt = 1e-7;
     const int n = contact_kernel::kBlock + 37;  // one full block and a part
     const std::vector<Case> in = cases(n);
+    const std::vector<double> table = coeff_table(in);
     int sliding = 0, clamped = 0, mismatches = 0;
     for (int k0 = 0; k0 < n; k0 += contact_kernel::kBlock) {
         const int m = std::min(contact_kernel::kBlock, n - k0);
-        contact_kernel::PairBlock b;
+        contact_kernel::PairBlock b, lean;
         fill(b, in, k0, m);
-        contact_kernel::hertz_mindlin_block(b, m, dt);
+        fill(lean, in, k0, m);
+        contact_kernel::hertz_mindlin_block(b, m, dt, table.data(), true);
+        contact_kernel::hertz_mindlin_block(lean, m, dt, table.data(), false);  // the spring and loads only
         for (int q = 0; q < m; ++q) {
             const Case& c = in[k0 + q];
             // The scalar path, as the pair loop had it.
@@ -116,7 +124,8 @@ TEST_CASE("The contact block kernel gives the scalar Hertz-Mindlin result to the
             for (int e = 0; e < 3; ++e)
                 ok = ok && same(b.n[e][q], nn[e]) && same(b.xi[e][q], xi[e]) && same(b.F_t[e][q], hm.F_t[e])
                      && same(b.F_td[e][q], hm.F_td[e]) && same(b.F[e][q], F[e]) && same(b.ti[e][q], ti[e])
-                     && same(b.tj[e][q], tj[e]);
+                     && same(b.tj[e][q], tj[e]) && same(lean.xi[e][q], xi[e]) && same(lean.F[e][q], F[e])
+                     && same(lean.ti[e][q], ti[e]) && same(lean.tj[e][q], tj[e]);
             if (!ok) {
                 ++mismatches;
                 UNSCOPED_INFO("pair " << k0 + q << " differs: F_n " << b.F_n[q] << " vs " << hm.F_n);
@@ -147,7 +156,8 @@ TEST_CASE("The force kernels raise no floating-point exception (OpenFOAM traps t
     }
     contact_kernel::PairBlock b;
     fill(b, in, 0, contact_kernel::kBlock);
-    contact_kernel::hertz_mindlin_block(b, contact_kernel::kBlock, 1e-7);
+    const std::vector<double> table = coeff_table(in);
+    contact_kernel::hertz_mindlin_block(b, contact_kernel::kBlock, 1e-7, table.data(), true);
     const int after_block = std::fetestexcept(traps);
     // A whole run: touching and bonded particles at rest, rolling resistance,
     // a floor; then a push, so that contacts open, slide and bonds turn.

@@ -205,6 +205,7 @@ private:
     /// Adds the pair and bond dissipation powers (and the spring energies) of this evaluation.
     void tally_pairs_and_bonds(double* power, double& state);
     void rebuild_lists();
+    void set_pair_coeffs();  // coeff_table_ and pair_cidx_ for the current pairs
     void index_bonds();  // sort bonds by id pair, build the gather lists
     void record_breaks();
     double mechanical_energy() const;
@@ -221,7 +222,9 @@ private:
     VerletTracker tracker_;
     std::vector<double> search_radius_;
     std::vector<Pair> pairs_;
-    std::vector<ContactCoeffs> pair_cc_;        // per-pair constants, set at list rebuild
+    std::vector<ContactCoeffs> coeff_table_;    // pair constants, set at list rebuild (set_pair_coeffs)
+    std::vector<int> pair_cidx_;                // each pair's entry in coeff_table_
+    std::vector<int> particle_class_;           // same material, radius and mass: same class
     std::vector<std::uint8_t> pair_touch_;      // 1: in contact at the last evaluation
     std::vector<Vec3> pair_xi_, pair_mr_;       // tangential and rolling history
     std::vector<Vec3> pair_f_, pair_ti_, pair_tj_;
@@ -232,6 +235,7 @@ private:
     std::vector<int> bgather_off_, bgather_;
     // Plane contacts: history per particle and plane.
     std::vector<Vec3> plane_xi_, plane_mr_;
+    std::vector<std::uint8_t> plane_hist_;  // 1: the history may be non-zero (cleared when apart)
     // Mesh contacts: candidates (particle, triangle) per mesh, CSR by particle.
     struct MeshCandidates {
         std::vector<Index> particle;

@@ -1,0 +1,161 @@
+// The vector pass of the first half-step (see drift_block.hpp).
+#include "drift_block.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem::drift_kernel {
+
+namespace {
+
+constexpr int kBlock = 64;
+
+// cos x and sin(x)/x from x^2 by their series, exact to double precision for
+// x^2 < 1e-4 (the first omitted terms are below 1e-24).
+inline void cos_sinc_series(double x2, double& c, double& sc)
+{
+    c = 1.0 - x2 * (1.0 / 2) * (1.0 - x2 * (1.0 / 12) * (1.0 - x2 * (1.0 / 30) * (1.0 - x2 * (1.0 / 56))));
+    sc = 1.0 - x2 * (1.0 / 6) * (1.0 - x2 * (1.0 / 20) * (1.0 - x2 * (1.0 / 42) * (1.0 - x2 * (1.0 / 72))));
+}
+
+// The block in structure-of-arrays form: GCC 12 vectorises the interleaved
+// (x, y, z) accesses, and the selects, but not both in one loop, so the
+// arrays are copied in, computed on, and copied out by separate loops.
+struct Scratch {
+    double x[3][kBlock], v[3][kBlock], w[3][kBlock], q[4][kBlock];
+    double f[3][kBlock], t[3][kBlock], fe[3][kBlock], te[3][kBlock];
+    double free[kBlock], work[kBlock], x2[kBlock], c[kBlock], sc[kBlock];
+};
+
+void load3(double (*to)[kBlock], const double* from, int m)
+{
+#pragma omp simd
+    for (int q = 0; q < m; ++q) {
+        to[0][q] = from[3 * q];
+        to[1][q] = from[3 * q + 1];
+        to[2][q] = from[3 * q + 2];
+    }
+}
+
+void store3(double* to, const double (*from)[kBlock], int m)
+{
+#pragma omp simd
+    for (int q = 0; q < m; ++q) {
+        to[3 * q] = from[0][q];
+        to[3 * q + 1] = from[1][q];
+        to[3 * q + 2] = from[2][q];
+    }
+}
+
+// Pass 1: kick, drift, the work term, |w|^2 h^2 (0 for a fixed particle) and its series.
+void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt, double h)
+{
+#pragma omp simd
+    for (int q = 0; q < m; ++q) {
+        const bool free = s.free[q] != 0.0;
+        const double sv = h * IM[q], sw = h * II[q];
+        double v[3], w[3];
+        for (int e = 0; e < 3; ++e) {
+            v[e] = free ? s.v[e][q] + sv * s.f[e][q] : s.v[e][q];
+            w[e] = free ? s.w[e][q] + sw * s.t[e][q] : s.w[e][q];
+            s.v[e][q] = v[e];
+            s.w[e][q] = w[e];
+            s.x[e][q] += dt * v[e];
+        }
+        const double fv = (s.fe[0][q] * v[0] + s.fe[1][q] * v[1]) + s.fe[2][q] * v[2];
+        const double tw = (s.te[0][q] * w[0] + s.te[1][q] * w[1]) + s.te[2][q] * w[2];
+        s.work[q] = (fv + tw) * h;
+        const double x2 = ((w[0] * w[0] + w[1] * w[1]) + w[2] * w[2]) * (h * h);
+        s.x2[q] = free ? x2 : 0.0;
+        double c, sc;
+        cos_sinc_series(x2, c, sc);
+        s.c[q] = c;
+        s.sc[q] = sc;
+    }
+}
+
+// Pass 2: the rotation, q <- dq q (Eigen's SSE2 product), renormalised.
+void rotate(Scratch& s, int m, double h)
+{
+#pragma omp simd
+    for (int q = 0; q < m; ++q) {
+        const bool turn = s.x2[q] > 0.0;
+        const double f = s.sc[q] * h;
+        const double aw = s.c[q], ax = f * s.w[0][q], ay = f * s.w[1][q], az = f * s.w[2][q];
+        const double bx = s.q[0][q], by = s.q[1][q], bz = s.q[2][q], bw = s.q[3][q];
+        const double rx = (aw * bx + ay * bz) - (az * by - ax * bw);
+        const double ry = (aw * by + ay * bw) + (az * bx - ax * bz);
+        const double rz = (aw * bz - ay * bx) + (az * bw + ax * by);
+        const double rw = (aw * bw - ay * by) - (az * bz + ax * bx);
+        const double g = 1.5 - 0.5 * ((rx * rx + rz * rz) + (ry * ry + rw * rw));
+        s.q[0][q] = turn ? rx * g : bx;
+        s.q[1][q] = turn ? ry * g : by;
+        s.q[2][q] = turn ? rz * g : bz;
+        s.q[3][q] = turn ? rw * g : bw;
+    }
+}
+
+// 1 when a particle is farther than sqrt(lim2) from x0 (NaN counts as far).
+int far_from(const Scratch& s, int m, const double* X0, double lim2)
+{
+    int far = 0;
+#pragma omp simd reduction(| : far)
+    for (int q = 0; q < m; ++q) {
+        const double dx = s.x[0][q] - X0[3 * q], dy = s.x[1][q] - X0[3 * q + 1], dz = s.x[2][q] - X0[3 * q + 2];
+        far |= !(((dx * dx + dy * dy) + dz * dz) <= lim2);
+    }
+    return far;
+}
+
+}  // namespace
+
+double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, double dt, double lim2,
+                       int& moved_far)
+{
+    const double h = 0.5 * dt;
+    double ext = 0.0;
+    Scratch s;
+    for (std::size_t b0 = i0; b0 < i1; b0 += kBlock) {
+        const int m = static_cast<int>(std::min<std::size_t>(kBlock, i1 - b0));
+        const std::uint8_t* const fixed = a.fixed + b0;
+        for (int q = 0; q < m; ++q) s.free[q] = fixed[q] ? 0.0 : 1.0;
+        load3(s.x, a.x + 3 * b0, m);
+        load3(s.v, a.v + 3 * b0, m);
+        load3(s.w, a.w + 3 * b0, m);
+        load3(s.f, a.f + 3 * b0, m);
+        load3(s.t, a.t + 3 * b0, m);
+        load3(s.fe, a.f_ext + 3 * b0, m);
+        load3(s.te, a.t_ext + 3 * b0, m);
+        const double* const Q = a.q + 4 * b0;
+#pragma omp simd
+        for (int q = 0; q < m; ++q)
+            for (int e = 0; e < 4; ++e) s.q[e][q] = Q[4 * q + e];
+        kick_drift(s, m, a.inv_mass + b0, a.inv_inertia + b0, dt, h);
+        // libm for the rare large turns.
+        int big = 0;
+#pragma omp simd reduction(| : big)
+        for (int q = 0; q < m; ++q) big |= !(s.x2[q] < 1e-4);
+        for (int q = 0; big && q < m; ++q) {
+            if (!(s.x2[q] < 1e-4)) {
+                const double x = std::sqrt(s.x2[q]);
+                s.c[q] = std::cos(x);
+                s.sc[q] = std::sin(x) / x;
+            }
+        }
+        // The work, in particle order.
+        for (int q = 0; q < m; ++q)
+            if (!fixed[q]) ext += s.work[q];
+        rotate(s, m, h);
+        store3(a.x + 3 * b0, s.x, m);
+        store3(a.v + 3 * b0, s.v, m);
+        store3(a.w + 3 * b0, s.w, m);
+        double* const Qo = a.q + 4 * b0;
+#pragma omp simd
+        for (int q = 0; q < m; ++q)
+            for (int e = 0; e < 4; ++e) Qo[4 * q + e] = s.q[e][q];
+        if (a.x0) moved_far |= far_from(s, m, a.x0 + 3 * b0, lim2);
+    }
+    return ext;
+}
+
+}  // namespace dem::drift_kernel
