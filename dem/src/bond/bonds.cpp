@@ -1,9 +1,15 @@
 #include "dem/bond/bonds.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace dem {
 
 void BondStore::add(Index ia, Index ib, int t, double rb, const Vec3& xa, const Vec3& xb)
 {
+    if (ia == ib)
+        throw std::invalid_argument("BondStore::add: a bond joins two particles, but both ends are particle "
+                                    + std::to_string(ia));
     a.push_back(ia);
     b.push_back(ib);
     type.push_back(t);

@@ -165,7 +165,14 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             }
         }
         bond_kernel::store_history(s, m, h);
-        // The loads of the bonds that stay intact.
+        // The loads of the bonds that stay intact. Accumulating: the loads of
+        // a run of bonds with the same a (the store is sorted by a) are
+        // summed onto a's force and torque in registers, in bond order; b !=
+        // a, so the terms and their order are those of adding each one onto
+        // add_force[a] and add_torque[a] in turn.
+        Index cur = 0;
+        Vec3 f_cur = Vec3::Zero(), t_cur = Vec3::Zero();
+        bool have = false;
         for (int j = 0; j < m; ++j) {
             if (!(s.intact[j] > 0.0)) continue;
             const long k = k0 + j;
@@ -178,8 +185,18 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             const Vec3 tb(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
             if (accumulate) {
                 const Index ia = bonds.a[k], ib = bonds.b[k];
-                add_force[ia] -= F;
-                add_torque[ia] += ta;
+                if (!have || ia != cur) {
+                    if (have) {
+                        add_force[cur] = f_cur;
+                        add_torque[cur] = t_cur;
+                    }
+                    cur = ia;
+                    f_cur = add_force[ia];
+                    t_cur = add_torque[ia];
+                    have = true;
+                }
+                f_cur -= F;
+                t_cur += ta;
                 add_force[ib] += F;
                 add_torque[ib] += tb;
             } else {
@@ -187,6 +204,10 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                 bonds.torque_a[k] = ta;
                 bonds.torque_b[k] = tb;
             }
+        }
+        if (have) {
+            add_force[cur] = f_cur;
+            add_torque[cur] = t_cur;
         }
     }
     return n_broken;

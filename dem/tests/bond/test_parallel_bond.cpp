@@ -253,3 +253,12 @@ TEST_CASE("Bonded chain: axial wave speed matches l sqrt(k/m)", "[bond]")
     const double c_measured = 2 * N * l / period;  // f1 = c / (2 L)
     CHECK(c_measured == Approx(c_theory).epsilon(0.01));
 }
+
+TEST_CASE("A bond from a particle to itself is refused", "[bond]")
+{
+    BondStore b;
+    CHECK_THROWS_WITH(b.add(3, 3, 0, 1e-4, Vec3::Zero(), Vec3::Zero()), Catch::Contains("both ends are particle 3"));
+    b.add(3, 4, 0, 1e-4, Vec3::Zero(), Vec3(1e-3, 0, 0));
+    CHECK(b.size() == 1);
+    CHECK(b.length0[0] == 1e-3);
+}
