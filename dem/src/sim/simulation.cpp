@@ -566,6 +566,17 @@ void Simulation::compute_forces(bool kick)
     const double h = 0.5 * dt;
     const long nblocks = static_cast<long>((n + block_ - 1) / block_);
     const bool has_bonds = !bgather_off_.empty();
+    // Raw pointers for the loads and the kick (Eigen's vector stores may
+    // alias anything, so the vectors' own pointers would be reloaded).
+    Vec3* const PF = p.f.data();
+    Vec3* const PT = p.torque.data();
+    Vec3* const PV = p.v.data();
+    Vec3* const PW = p.omega.data();
+    const Vec3* const PFE = p.f_ext.data();
+    const Vec3* const PTE = p.t_ext.data();
+    const double* const PIM = inv_mass_.data();
+    const double* const PII = inv_inertia_.data();
+    const std::uint8_t* const PFIX = p.fixed.data();
 
 #pragma omp parallel for schedule(static)
     for (long blk = 0; blk < nblocks; ++blk) {
@@ -598,8 +609,8 @@ void Simulation::compute_forces(bool kick)
                 Mr += M;
                 Es += hm.E_s;
             };
-            Vec3 f = serial ? p.f[i] : Vec3(p.mass[i] * g + p.f_ext[i]);
-            Vec3 t = serial ? p.torque[i] : p.t_ext[i];
+            Vec3 f = serial ? PF[i] : Vec3(p.mass[i] * g + PFE[i]);
+            Vec3 t = serial ? PT[i] : PTE[i];
             for (int e = pgather_off_[i]; !serial && e < pgather_off_[i + 1]; ++e) {
                 const int k = pgather_[e] >> 1;
                 if (!pair_touch_[k]) continue;
@@ -768,12 +779,12 @@ void Simulation::compute_forces(bool kick)
                     L.torque += (cp - centre).cross(-F) - M;
                 }
             }
-            p.f[i] = f;
-            p.torque[i] = t;
-            if (kick && !p.fixed[i]) {
-                p.v[i] += (h * inv_mass_[i]) * f;
-                p.omega[i] += (h * inv_inertia_[i]) * t;
-                work += (p.f_ext[i].dot(p.v[i]) + p.t_ext[i].dot(p.omega[i])) * h;
+            PF[i] = f;
+            PT[i] = t;
+            if (kick && !PFIX[i]) {
+                PV[i] += (h * PIM[i]) * f;
+                PW[i] += (h * PII[i]) * t;
+                work += (PFE[i].dot(PV[i]) + PTE[i].dot(PW[i])) * h;
             }
             if (wall_touch) {
                 const Vec3& vi = p.v[i];
