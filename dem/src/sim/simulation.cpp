@@ -24,6 +24,11 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// The doubles of a std::vector<Vec3> (x0 y0 z0 x1 ...), for the raw loops.
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+inline double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+inline const double* flat(const std::vector<Vec3>& v) { return reinterpret_cast<const double*>(v.data()); }
+
 std::string fmt(double v)
 {
     std::ostringstream s;
@@ -853,23 +858,15 @@ void Simulation::pair_forces(bool serial)
         Vec3* const xis = pair_xi_.data();
         Vec3* const mrs = pair_mr_.data();
         std::uint8_t* const touch = pair_touch_.data();
-        Vec3* const fp = p.f.data();
-        Vec3* const tp = p.torque.data();
+        double* const fpd = flat(p.f);
+        double* const tpd = flat(p.torque);
+        double* const xid = flat(pair_xi_);
         auto flush = [&]() {
             ck::hertz_mindlin_block(b, m, dt, coeffs, detail);
-            // Serial: the loads of a run of pairs with the same i (the list is
-            // sorted by i) are summed onto i's force and torque in registers,
-            // in pair order; j != i, so the terms and their order are those
-            // of adding each one onto fp[i] and tp[i] in turn.
-            Index cur = 0;
-            Vec3 f_cur = Vec3::Zero(), t_cur = Vec3::Zero();
-            bool have = false;
-            for (int q = 0; q < m; ++q) {
+            // The tally terms, and the rolling torques added onto the block's.
+            for (int q = 0; detail && q < m; ++q) {
                 const long k = b.pair[q];
                 const Index i = pr[k].i, j = pr[k].j;
-                xis[k] = Vec3(b.xi[0][q], b.xi[1][q], b.xi[2][q]);
-                const Vec3 F(b.F[0][q], b.F[1][q], b.F[2][q]);
-                Vec3 ti(b.ti[0][q], b.ti[1][q], b.ti[2][q]), tj(b.tj[0][q], b.tj[1][q], b.tj[2][q]);
                 if (tally) {
                     pair_dn_[k] = b.D_n[q];
                     pair_es_[k] = b.E_s[q];
@@ -877,49 +874,66 @@ void Simulation::pair_forces(bool serial)
                     pair_ftd_[k] = Vec3(b.F_td[0][q], b.F_td[1][q], b.F_td[2][q]);
                     pair_m_[k].setZero();
                 }
-                if (roll) {
-                    const PairConstants& pc = materials.pair(p.material[i], p.material[j]);
-                    if (pc.mu_r > 0.0) {
-                        HertzMindlinResult hm;
-                        hm.F_n = b.F_n[q];
-                        hm.S_n = b.S_n[q];
-                        const Vec3 n(b.n[0][q], b.n[1][q], b.n[2][q]);
-                        const double R_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-                        const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-                        const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
-                        const Vec3 M = roll->torque(
-                            rolling_input(n, p.omega[i] - p.omega[j], hm, R_star, Ii * Ij / (Ii + Ij),
-                                          p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]), pc.mu_r, dt),
-                            pair_mr_[k]);
-                        ti += M;
-                        tj -= M;
-                        if (tally) pair_m_[k] = M;
-                    }
+                if (!roll) continue;
+                const PairConstants& pc = materials.pair(p.material[i], p.material[j]);
+                if (!(pc.mu_r > 0.0)) continue;
+                HertzMindlinResult hm;
+                hm.F_n = b.F_n[q];
+                hm.S_n = b.S_n[q];
+                const Vec3 n(b.n[0][q], b.n[1][q], b.n[2][q]);
+                const double R_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+                const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+                const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
+                const Vec3 M = roll->torque(rolling_input(n, p.omega[i] - p.omega[j], hm, R_star, Ii * Ij / (Ii + Ij),
+                                                          p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]),
+                                                          pc.mu_r, dt),
+                                            pair_mr_[k]);
+                for (int e = 0; e < 3; ++e) {
+                    b.ti[e][q] += M[e];
+                    b.tj[e][q] -= M[e];
                 }
+                if (tally) pair_m_[k] = M;
+            }
+            // The new springs and the loads. Serial: the loads of a run of
+            // pairs with the same i (the list is sorted by i) are summed onto
+            // i's force and torque in registers, in pair order; j != i, so the
+            // terms and their order are those of adding each one onto f_i and
+            // t_i in turn.
+            Index cur = 0;
+            double fc[3] = {0, 0, 0}, tc[3] = {0, 0, 0};
+            bool have = false;
+            for (int q = 0; q < m; ++q) {
+                const long k = b.pair[q];
+                const Index i = pr[k].i, j = pr[k].j;
+                for (int e = 0; e < 3; ++e) xid[3 * k + e] = b.xi[e][q];
                 if (serial) {
                     if (!have || i != cur) {
-                        if (have) {
-                            fp[cur] = f_cur;
-                            tp[cur] = t_cur;
+                        for (int e = 0; have && e < 3; ++e) {
+                            fpd[3 * cur + e] = fc[e];
+                            tpd[3 * cur + e] = tc[e];
                         }
                         cur = i;
-                        f_cur = fp[i];
-                        t_cur = tp[i];
+                        for (int e = 0; e < 3; ++e) {
+                            fc[e] = fpd[3 * i + e];
+                            tc[e] = tpd[3 * i + e];
+                        }
                         have = true;
                     }
-                    f_cur += F;
-                    t_cur += ti;
-                    fp[j] -= F;
-                    tp[j] += tj;
+                    for (int e = 0; e < 3; ++e) {
+                        fc[e] += b.F[e][q];
+                        tc[e] += b.ti[e][q];
+                        fpd[3 * j + e] -= b.F[e][q];
+                        tpd[3 * j + e] += b.tj[e][q];
+                    }
                 } else {
-                    pair_f_[k] = F;
-                    pair_ti_[k] = ti;
-                    pair_tj_[k] = tj;
+                    pair_f_[k] = Vec3(b.F[0][q], b.F[1][q], b.F[2][q]);
+                    pair_ti_[k] = Vec3(b.ti[0][q], b.ti[1][q], b.ti[2][q]);
+                    pair_tj_[k] = Vec3(b.tj[0][q], b.tj[1][q], b.tj[2][q]);
                 }
             }
-            if (have) {
-                fp[cur] = f_cur;
-                tp[cur] = t_cur;
+            for (int e = 0; have && e < 3; ++e) {
+                fpd[3 * cur + e] = fc[e];
+                tpd[3 * cur + e] = tc[e];
             }
             m = 0;
         };
@@ -1104,18 +1118,18 @@ void Simulation::step()
     static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Quat) == 4 * sizeof(double),
                   "Vec3 and Quat must be packed doubles");
     drift_kernel::DriftArrays arrays;
-    arrays.x = p.x.data()->data();
-    arrays.v = p.v.data()->data();
-    arrays.w = p.omega.data()->data();
-    arrays.q = p.q.data()->coeffs().data();
-    arrays.f = p.f.data()->data();
-    arrays.t = p.torque.data()->data();
-    arrays.f_ext = p.f_ext.data()->data();
-    arrays.t_ext = p.t_ext.data()->data();
+    arrays.x = flat(p.x);
+    arrays.v = flat(p.v);
+    arrays.w = flat(p.omega);
+    arrays.q = reinterpret_cast<double*>(p.q.data());
+    arrays.f = flat(p.f);
+    arrays.t = flat(p.torque);
+    arrays.f_ext = flat(p.f_ext);
+    arrays.t_ext = flat(p.t_ext);
     arrays.inv_mass = inv_mass_.data();
     arrays.inv_inertia = inv_inertia_.data();
     arrays.fixed = p.fixed.data();
-    arrays.x0 = x0.size() == n && n > 0 ? x0.data()->data() : nullptr;
+    arrays.x0 = x0.size() == n && n > 0 ? flat(x0) : nullptr;
 #pragma omp parallel for schedule(static) reduction(| : moved_far)
     for (long blk = 0; blk < nblocks; ++blk) {
         const std::size_t i_end = std::min(n, (blk + 1) * block_);
