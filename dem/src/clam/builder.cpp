@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iterator>
-#include <cstdio>
 #include <cmath>
-#include <numeric>
+#include <cstdio>
+#include <iterator>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <random>
 #include <sstream>
 
