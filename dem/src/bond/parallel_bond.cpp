@@ -69,15 +69,25 @@ bond_kernel::HistoryColumns history_from(BondStore& b, long k0)
 
 }  // namespace
 
+void bond_part_range(std::size_t n, int parts, int part, std::size_t& first, std::size_t& last)
+{
+    const std::size_t kb = static_cast<std::size_t>(bond_kernel::kBlock);
+    const std::size_t nblk = (n + kb - 1) / kb;
+    const std::size_t np = static_cast<std::size_t>(parts), k = static_cast<std::size_t>(part);
+    first = std::min(n, kb * (nblk * k / np));
+    last = std::min(n, kb * (nblk * (k + 1) / np));
+}
+
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const std::vector<BondType>& types, double dt,
                                   const ParallelBondOptions& opt, std::vector<Vec3>* damp_force,
                                   std::vector<Vec3>* damp_moment, std::vector<double>* energy_before,
-                                  Vec3* add_force, Vec3* add_torque)
+                                  const DirectLoads* direct)
 {
-    if ((add_force == nullptr) != (add_torque == nullptr))
-        throw std::invalid_argument("update_parallel_bonds: add_force and add_torque go together");
-    const bool accumulate = add_force != nullptr;
+    if (direct && (!direct->force || !direct->torque || !direct->owner || !direct->deferred || direct->parts < 1))
+        throw std::invalid_argument("update_parallel_bonds: DirectLoads needs force, torque, owner, deferred and parts >= 1");
+    Vec3* const add_force = direct ? direct->force : nullptr;
+    Vec3* const add_torque = direct ? direct->torque : nullptr;
     if (energy_before && energy_before->size() != bonds.size()) energy_before->resize(bonds.size(), 0.0);
     const bool want_damp = damp_force && damp_moment;
     if (want_damp) {
@@ -105,9 +115,13 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
     const double* W = flat(p.omega);
     constexpr int kBlock = bond_kernel::kBlock;
     const long nblk = (nb + kBlock - 1) / kBlock;
-    std::size_t n_broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : n_broken) if (!accumulate)
-    for (long blk = 0; blk < nblk; ++blk) {
+    // A load for a particle that an earlier part owns: kept, in order, for later.
+    auto defer = [&](int part, Index q, const Vec3& f, const Vec3& t) {
+        direct->deferred[part].push_back(DeferredLoad{q, {f[0], f[1], f[2]}, {t[0], t[1], t[2]}});
+    };
+    // One block of bonds; `part`: the part it belongs to with direct loads.
+    auto block = [&](long blk, int part) {
+        std::size_t n_broken = 0;
         const long k0 = blk * kBlock;
         const int m = static_cast<int>(std::min<long>(kBlock, nb - k0));
         bond_kernel::BondBlock s;
@@ -183,22 +197,33 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             const Vec3 F(s.F[0][j], s.F[1][j], s.F[2][j]);
             const Vec3 ta(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
             const Vec3 tb(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
-            if (accumulate) {
+            if (direct) {
                 const Index ia = bonds.a[k], ib = bonds.b[k];
-                if (!have || ia != cur) {
-                    if (have) {
-                        add_force[cur] = f_cur;
-                        add_torque[cur] = t_cur;
+                if (direct->owner[ia] != part) {
+                    defer(part, ia, -F, ta);
+                } else {
+                    if (!have || ia != cur) {
+                        if (have) {
+                            add_force[cur] = f_cur;
+                            add_torque[cur] = t_cur;
+                        }
+                        cur = ia;
+                        f_cur = add_force[ia];
+                        t_cur = add_torque[ia];
+                        have = true;
                     }
-                    cur = ia;
-                    f_cur = add_force[ia];
-                    t_cur = add_torque[ia];
-                    have = true;
+                    f_cur -= F;
+                    t_cur += ta;
                 }
-                f_cur -= F;
-                t_cur += ta;
-                add_force[ib] += F;
-                add_torque[ib] += tb;
+                if (direct->owner[ib] != part) {
+                    defer(part, ib, F, tb);
+                } else if (have && ib == cur) {  // b is held in registers (a waits for an earlier part)
+                    f_cur += F;
+                    t_cur += tb;
+                } else {
+                    add_force[ib] += F;
+                    add_torque[ib] += tb;
+                }
             } else {
                 bonds.force_b[k] = F;
                 bonds.torque_a[k] = ta;
@@ -209,7 +234,29 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             add_force[cur] = f_cur;
             add_torque[cur] = t_cur;
         }
+        return n_broken;
+    };
+    std::size_t n_broken = 0;
+    if (!direct) {
+#pragma omp parallel for schedule(static) reduction(+ : n_broken)
+        for (long blk = 0; blk < nblk; ++blk) n_broken += block(blk, -1);
+        return n_broken;
     }
+    const int parts = direct->parts;
+#pragma omp parallel for schedule(static, 1) reduction(+ : n_broken)
+    for (int part = 0; part < parts; ++part) {
+        direct->deferred[part].clear();
+        std::size_t first, last;
+        bond_part_range(bonds.size(), parts, part, first, last);
+        for (long blk = static_cast<long>(first) / kBlock; blk * kBlock < static_cast<long>(last); ++blk)
+            n_broken += block(blk, part);
+    }
+    for (int part = 1; part < parts; ++part)
+        for (const DeferredLoad& d : direct->deferred[part])
+            for (int e = 0; e < 3; ++e) {
+                add_force[d.p][e] += d.f[e];
+                add_torque[d.p][e] += d.t[e];
+            }
     return n_broken;
 }
 

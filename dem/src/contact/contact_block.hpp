@@ -22,8 +22,8 @@
 // invalid operations, division by zero and overflow.
 namespace dem::contact_kernel {
 
-// Pairs per block: the block's scratch (34 doubles and 2 ints a pair,
-// 18 kB) stays in L1.
+// Pairs per block: the block's scratch (39 doubles and 2 ints a pair,
+// 20 kB) stays in L1.
 constexpr int kBlock = 64;
 
 // The constants of one pair (dem::ContactCoeffs: k_n, s_n, s_t, c_n, c_t,

@@ -208,7 +208,11 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     bonds.clear();
     const auto nb = in.get<std::uint64_t>();
     for (std::uint64_t k = 0; k < nb; ++k) {
-        const Index a = idx(in.get<Id>()), b = idx(in.get<Id>());
+        const Id ga = in.get<Id>(), gb = in.get<Id>();
+        const Index a = idx(ga), b = idx(gb);
+        if (a == b)
+            throw InputError(file.string() + ": checkpoint bond " + std::to_string(k) + " joins particle "
+                             + std::to_string(ga) + " to itself");
         const int t = in.get<int>();
         if (t < 0 || t >= static_cast<int>(bond_types.size()))
             throw InputError(file.string() + ": checkpoint bond type out of range");

@@ -67,8 +67,10 @@ void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt
         s.work[q] = (fv + tw) * h;
         const double x2 = ((w[0] * w[0] + w[1] * w[1]) + w[2] * w[2]) * (h * h);
         s.x2[q] = free ? x2 : 0.0;
+        // The series only where it is used (free particles, small turns),
+        // so that no discarded lane can overflow: OpenFOAM traps it.
         double c, sc;
-        cos_sinc_series(x2, c, sc);
+        cos_sinc_series(free && x2 < 1e-4 ? x2 : 0.0, c, sc);
         s.c[q] = c;
         s.sc[q] = sc;
     }

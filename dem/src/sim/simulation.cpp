@@ -203,6 +203,7 @@ void Simulation::index_bonds()
     // out in increasing id (the argument of rebuild_lists()).
     const std::size_t n = particles.size();
     bgather_off_.assign(n + 1, 0);
+    ++list_version_;
     for (std::size_t k = 0; k < bonds.size(); ++k) {
         ++bgather_off_[bonds.a[k] + 1];
         ++bgather_off_[bonds.b[k] + 1];
@@ -422,6 +423,7 @@ void Simulation::rebuild_lists()
     }
     mesh_time_at_build_ = time_;
     tracker_.reset(particles.x);
+    ++list_version_;
 }
 
 void Simulation::set_pair_coeffs()
@@ -527,16 +529,23 @@ void Simulation::compute_forces(bool kick)
     const double dt = settings.time_step;
     const RollingLaw* roll = rolling_.get();
     const Vec3 g = settings.gravity;
-    // On one thread the pair and bond loads go straight onto the particles,
-    // in pair order and then bond order. Each particle then receives the same
-    // terms in the same order as from the gather below (whose lists are built
-    // in that order), so both paths give the same bits.
+    // The pair and bond loads go straight onto the particles (direct), in
+    // pair order and then bond order, each particle's terms in that order:
+    // the pairs and bonds are split into one part per thread, and a term for
+    // a particle that an earlier part also loads waits until that part is
+    // done (DirectLoads, parallel_bond.hpp). Each particle then receives the
+    // same terms in the same order as from the gather below (whose lists are
+    // built in that order), so both give the same bits, and so does any
+    // thread count. The gather serves when the parts share many particles
+    // (storage orders far from spatial).
 #ifdef _OPENMP
-    const bool serial = omp_get_max_threads() == 1;
+    const int parts = omp_get_max_threads();
 #else
-    const bool serial = true;
+    const int parts = 1;
 #endif
-    if (serial) {
+    update_owners(parts);
+    const bool direct = direct_;
+    if (direct) {
         // Raw pointers: Eigen's vector stores may alias anything, so the
         // vectors' own pointers would be reloaded after each one.
         Vec3* const f = p.f.data();
@@ -544,13 +553,15 @@ void Simulation::compute_forces(bool kick)
         const Vec3* const fe = p.f_ext.data();
         const Vec3* const te = p.t_ext.data();
         const double* const mass = p.mass.data();
-        for (std::size_t i = 0, n = p.size(); i < n; ++i) {
+        const long n = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i) {
             f[i] = mass[i] * g + fe[i];
             t[i] = te[i];
         }
     }
 
-    pair_forces(serial);
+    pair_forces(direct);
 
     bool bond_damping = false;
     for (const BondType& bt : bond_types) bond_damping = bond_damping || bt.damping_ratio > 0.0;
@@ -559,11 +570,16 @@ void Simulation::compute_forces(bool kick)
         bond_fd_.clear();
         bond_md_.clear();
     }
+    DirectLoads dl;
+    dl.force = p.f.data();
+    dl.torque = p.torque.data();
+    dl.owner = bond_owner_.data();
+    dl.parts = parts;
+    dl.deferred = deferred_.data();
     const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options,
                                                       bond_damping ? &bond_fd_ : nullptr,
                                                       bond_damping ? &bond_md_ : nullptr,
-                                                      tally ? &bond_u_before_ : nullptr,
-                                                      serial ? p.f.data() : nullptr, serial ? p.torque.data() : nullptr);
+                                                      tally ? &bond_u_before_ : nullptr, direct ? &dl : nullptr);
 
     const std::size_t n = p.size();
     const std::size_t npl = planes.size(), nw = npl + meshes.size();
@@ -614,9 +630,9 @@ void Simulation::compute_forces(bool kick)
                 Mr += M;
                 Es += hm.E_s;
             };
-            Vec3 f = serial ? PF[i] : Vec3(p.mass[i] * g + PFE[i]);
-            Vec3 t = serial ? PT[i] : PTE[i];
-            for (int e = pgather_off_[i]; !serial && e < pgather_off_[i + 1]; ++e) {
+            Vec3 f = direct ? PF[i] : Vec3(p.mass[i] * g + PFE[i]);
+            Vec3 t = direct ? PT[i] : PTE[i];
+            for (int e = pgather_off_[i]; !direct && e < pgather_off_[i + 1]; ++e) {
                 const int k = pgather_[e] >> 1;
                 if (!pair_touch_[k]) continue;
                 if (pgather_[e] & 1) {
@@ -627,7 +643,7 @@ void Simulation::compute_forces(bool kick)
                     t += pair_ti_[k];
                 }
             }
-            if (has_bonds && !serial)
+            if (has_bonds && !direct)
                 for (int e = bgather_off_[i]; e < bgather_off_[i + 1]; ++e) {
                     const int k = bgather_[e] >> 1;
                     if (bonds.broken[k]) continue;
@@ -819,7 +835,7 @@ void Simulation::compute_forces(bool kick)
     if (n_broke > 0) record_breaks();
 }
 
-void Simulation::pair_forces(bool serial)
+void Simulation::pair_forces(bool direct)
 {
     namespace ck = contact_kernel;
     const bool tally = settings.dissipation_tally;
@@ -839,13 +855,18 @@ void Simulation::pair_forces(bool serial)
     // The pairs in contact, in pair order, fill blocks for the vector kernel
     // (contact_block.hpp); each full block is computed and then committed:
     // the new spring, the rolling torque (scalar: the laws are virtual) and
-    // the loads, added onto the particles (serial) or stored for the gather.
-    constexpr long chunk = 4096;  // pairs per scheduling unit
+    // the loads, added onto the particles (direct: one part of the list per
+    // thread, see compute_forces) or stored for the gather.
+    constexpr long chunk = 4096;  // pairs per scheduling unit of the gather
     const long nchunks = (np + chunk - 1) / chunk;
-#pragma omp parallel if (!serial)
+    const int parts = static_cast<int>(owner_key_[0]);
+#pragma omp parallel
     {
         ck::PairBlock b;
         int m = 0;
+        int part = -1;  // direct: the part being computed
+        const int* const owner = pair_owner_.data();
+        std::vector<DeferredLoad>* const deferred = deferred_.data();
         // Raw pointers: byte stores (pair_touch_) and Eigen's vector stores
         // may alias anything, so the vectors' own pointers would be reloaded
         // after each one.
@@ -894,11 +915,12 @@ void Simulation::pair_forces(bool serial)
                 }
                 if (tally) pair_m_[k] = M;
             }
-            // The new springs and the loads. Serial: the loads of a run of
+            // The new springs and the loads. Direct: the loads of a run of
             // pairs with the same i (the list is sorted by i) are summed onto
             // i's force and torque in registers, in pair order; j != i, so the
             // terms and their order are those of adding each one onto f_i and
-            // t_i in turn.
+            // t_i in turn. A particle that an earlier part owns gets its term
+            // later, in order (the deferred loads).
             Index cur = 0;
             double fc[3] = {0, 0, 0}, tc[3] = {0, 0, 0};
             bool have = false;
@@ -906,24 +928,41 @@ void Simulation::pair_forces(bool serial)
                 const long k = b.pair[q];
                 const Index i = pr[k].i, j = pr[k].j;
                 for (int e = 0; e < 3; ++e) xid[3 * k + e] = b.xi[e][q];
-                if (serial) {
-                    if (!have || i != cur) {
-                        for (int e = 0; have && e < 3; ++e) {
-                            fpd[3 * cur + e] = fc[e];
-                            tpd[3 * cur + e] = tc[e];
+                if (direct) {
+                    if (owner[i] != part) {
+                        deferred[part].push_back(
+                            DeferredLoad{i, {b.F[0][q], b.F[1][q], b.F[2][q]}, {b.ti[0][q], b.ti[1][q], b.ti[2][q]}});
+                    } else {
+                        if (!have || i != cur) {
+                            for (int e = 0; have && e < 3; ++e) {
+                                fpd[3 * cur + e] = fc[e];
+                                tpd[3 * cur + e] = tc[e];
+                            }
+                            cur = i;
+                            for (int e = 0; e < 3; ++e) {
+                                fc[e] = fpd[3 * i + e];
+                                tc[e] = tpd[3 * i + e];
+                            }
+                            have = true;
                         }
-                        cur = i;
                         for (int e = 0; e < 3; ++e) {
-                            fc[e] = fpd[3 * i + e];
-                            tc[e] = tpd[3 * i + e];
+                            fc[e] += b.F[e][q];
+                            tc[e] += b.ti[e][q];
                         }
-                        have = true;
                     }
-                    for (int e = 0; e < 3; ++e) {
-                        fc[e] += b.F[e][q];
-                        tc[e] += b.ti[e][q];
-                        fpd[3 * j + e] -= b.F[e][q];
-                        tpd[3 * j + e] += b.tj[e][q];
+                    if (owner[j] != part) {
+                        deferred[part].push_back(
+                            DeferredLoad{j, {-b.F[0][q], -b.F[1][q], -b.F[2][q]}, {b.tj[0][q], b.tj[1][q], b.tj[2][q]}});
+                    } else {
+                        // j may be the particle held in registers (when this
+                        // pair's i waits for an earlier part).
+                        const bool held = have && j == cur;
+                        double* const fj = held ? fc : fpd + 3 * j;
+                        double* const tj = held ? tc : tpd + 3 * j;
+                        for (int e = 0; e < 3; ++e) {
+                            fj[e] -= b.F[e][q];
+                            tj[e] += b.tj[e][q];
+                        }
                     }
                 } else {
                     pair_f_[k] = Vec3(b.F[0][q], b.F[1][q], b.F[2][q]);
@@ -937,10 +976,8 @@ void Simulation::pair_forces(bool serial)
             }
             m = 0;
         };
-#pragma omp for schedule(static) nowait
-        for (long c = 0; c < nchunks; ++c) {
-            const long k_end = std::min(np, (c + 1) * chunk);
-            for (long k = c * chunk; k < k_end; ++k) {
+        auto pack = [&](long k_begin, long k_end) {
+            for (long k = k_begin; k < k_end; ++k) {
                 const Index i = pr[k].i, j = pr[k].j;
                 const Vec3 d = x[j] - x[i];
                 const double rsum = rad[i] + rad[j];
@@ -966,9 +1003,67 @@ void Simulation::pair_forces(bool serial)
                 b.pair[m++] = static_cast<int>(k);
                 if (m == ck::kBlock) flush();
             }
+        };
+        if (direct) {
+#pragma omp for schedule(static, 1)
+            for (int pt = 0; pt < parts; ++pt) {
+                part = pt;
+                deferred[pt].clear();
+                pack(np * pt / parts, np * (pt + 1) / parts);
+                if (m > 0) flush();  // a part's last block is its own
+            }
+        } else {
+#pragma omp for schedule(static) nowait
+            for (long c = 0; c < nchunks; ++c) pack(c * chunk, std::min(np, (c + 1) * chunk));
+            if (m > 0) flush();
         }
-        if (m > 0) flush();
     }
+    if (!direct) return;
+    Vec3* const f = p.f.data();
+    Vec3* const t = p.torque.data();
+    for (int pt = 1; pt < parts; ++pt)
+        for (const DeferredLoad& d : deferred_[pt])
+            for (int e = 0; e < 3; ++e) {
+                f[d.p][e] += d.f[e];
+                t[d.p][e] += d.t[e];
+            }
+}
+
+void Simulation::update_owners(int parts)
+{
+    const long key[5] = {parts, list_version_, static_cast<long>(particles.size()),
+                         static_cast<long>(pairs_.size()), static_cast<long>(bonds.size())};
+    if (std::equal(key, key + 5, owner_key_)) return;
+    std::copy(key, key + 5, owner_key_);
+    const std::size_t n = particles.size();
+    pair_owner_.assign(n, -1);
+    bond_owner_.assign(n, -1);
+    if (deferred_.size() < static_cast<std::size_t>(parts)) deferred_.resize(parts);
+    // The owner of a particle is the first part with a term for it; count
+    // the terms that must wait for an earlier part.
+    long terms = 0, waiting = 0;
+    auto own = [&](std::vector<int>& owner, Index q, int part) {
+        if (owner[q] < 0) owner[q] = part;
+        waiting += owner[q] != part;
+        ++terms;
+    };
+    const long np = static_cast<long>(pairs_.size());
+    for (int part = 0; part < parts; ++part)
+        for (long k = np * part / parts; k < np * (part + 1) / parts; ++k) {
+            own(pair_owner_, pairs_[k].i, part);
+            own(pair_owner_, pairs_[k].j, part);
+        }
+    for (int part = 0; part < parts; ++part) {
+        std::size_t first, last;
+        bond_part_range(bonds.size(), parts, part, first, last);
+        for (std::size_t k = first; k < last; ++k) {
+            own(bond_owner_, bonds.a[k], part);
+            own(bond_owner_, bonds.b[k], part);
+        }
+    }
+    // The waiting terms are added on one thread after their phase: with
+    // many of them (a storage order far from spatial) the gather is faster.
+    direct_ = parts == 1 || 8 * waiting <= terms;
 }
 
 void Simulation::tally_step(bool kick)

@@ -60,7 +60,7 @@ std::vector<Case> cases(int n)
 bool same(double a, double b) { return a == b || (a != a && b != b); }
 
 // The block's inputs from cases k0 .. k0 + m - 1, as the pair loop packs
-// them; lane q's constants are entry k0 + q of coeff_table(in).
+// them; lane q's constants are entry n - 1 - (k0 + q) of coeff_table(in).
 void fill(contact_kernel::PairBlock& b, const std::vector<Case>& in, int k0, int m)
 {
     for (int q = 0; q < m; ++q) {
@@ -74,17 +74,18 @@ void fill(contact_kernel::PairBlock& b, const std::vector<Case>& in, int k0, int
         }
         b.ri[q] = c.ri;
         b.rj[q] = c.rj;
-        b.cc[q] = k0 + q;
+        b.cc[q] = static_cast<int>(in.size()) - 1 - (k0 + q);
         b.pair[q] = k0 + q;
     }
 }
 
-// The cases' constants as the kernel's table (k_n, s_n, s_t, c_n, c_t, mu_s per case).
+// The cases' constants as the kernel's table (k_n, s_n, s_t, c_n, c_t, mu_s
+// per case), in reverse order, so that a lane's entry is not its position.
 std::vector<double> coeff_table(const std::vector<Case>& in)
 {
     std::vector<double> t;
-    for (const Case& c : in)
-        for (double v : {c.cc.k_n, c.cc.s_n, c.cc.s_t, c.cc.c_n, c.cc.c_t, c.cc.mu_s}) t.push_back(v);
+    for (auto c = in.rbegin(); c != in.rend(); ++c)
+        for (double v : {c->cc.k_n, c->cc.s_n, c->cc.s_t, c->cc.c_n, c->cc.c_t, c->cc.mu_s}) t.push_back(v);
     return t;
 }
 

@@ -138,7 +138,7 @@ TEST_CASE("Velocity Verlet is time-reversible", "[sim]")
 
 namespace {
 // Runs a damped, frictional, bonded-and-contact system and returns its state by id.
-std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps)
+std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool* direct = nullptr)
 {
     omp_set_num_threads(threads);
     Simulation s;
@@ -157,6 +157,7 @@ std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps)
     s.initialise();
     for (auto& v : s.particles.v) v = Vec3(0, 0, -1.5);
     for (int k = 0; k < steps; ++k) s.step();
+    if (direct) *direct = s.direct_loads();
     std::vector<Vec3> by_id(201);
     for (std::size_t i = 0; i < s.particles.size(); ++i) by_id[s.particles.id[i]] = s.particles.x[i] + s.particles.omega[i];
     by_id[0] = Vec3(static_cast<double>(s.intact_bonds()), static_cast<double>(s.break_events().size()), 0);
@@ -169,7 +170,9 @@ TEST_CASE("Results are bit-identical for any storage order and thread count", "[
 {
     const auto a = run_mixed(1, false, 3000);
     const auto b = run_mixed(1, true, 3000);
-    const auto c = run_mixed(2, false, 3000);
+    bool direct = true;
+    const auto c = run_mixed(2, false, 3000, &direct);
+    CHECK_FALSE(direct);          // random storage: the two threads' parts share many particles, so the gather
     CHECK(a[0].y() > 0);          // bonds did break: the test exercises breakage
     CHECK(a[0].x() > 0);          // and some survive
     bool same_order = true, same_threads = true;
@@ -179,6 +182,85 @@ TEST_CASE("Results are bit-identical for any storage order and thread count", "[
     }
     CHECK(same_order);
     CHECK(same_threads);
+}
+
+namespace {
+// A bonded block stored in lattice (id) order, thrown at a floor; its state
+// by id, and whether the loads went straight onto the particles.
+std::vector<Vec3> run_lattice(int threads, bool& direct)
+{
+    omp_set_num_threads(threads);
+    Simulation s;
+    test::one_material(s, 2600, 1e8, 0.3, 0.4, 0.5, 0.05);
+    s.settings.rolling_law = "constant_directional_torque";
+    const double r = 0.5e-3;
+    Id id = 1;
+    for (int k = 0; k < 40; ++k)
+        for (int j = 0; j < 5; ++j)
+            for (int i = 0; i < 5; ++i) s.particles.add(id++, 0, Vec3(i, j, k + 0.6) * (1.999 * r), r, 1.1 * r);
+    s.bond_types.push_back(test::bond_type(1e11, 5e10, 2e4, 2e4));
+    s.settings.form_bonds = true;
+    s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+    s.settings.time_step = 5e-8;
+    s.initialise();
+    for (auto& v : s.particles.v) v = Vec3(0.3, 0.1, -5.0);
+    for (int k = 0; k < 2000; ++k) s.step();
+    direct = s.direct_loads();
+    std::vector<Vec3> by_id(id);
+    for (std::size_t i = 0; i < s.particles.size(); ++i) by_id[s.particles.id[i]] = s.particles.x[i] + s.particles.omega[i];
+    by_id[0] = Vec3(static_cast<double>(s.intact_bonds()), static_cast<double>(s.break_events().size()), 0);
+    omp_set_num_threads(omp_get_num_procs());
+    return by_id;
+}
+}  // namespace
+
+TEST_CASE("Loads added straight onto the particles by several threads give the one-thread bits", "[sim]")
+{
+    // Each thread takes a part of the pair and bond lists; a particle that an
+    // earlier part also loads gets the later terms after that part, in order.
+    bool d1 = false, d2 = false, d3 = false, d4 = false;
+    const auto a = run_lattice(1, d1), b = run_lattice(2, d2), c = run_lattice(3, d3), d = run_lattice(4, d4);
+    CHECK(d1);
+    CHECK(d2);
+    CHECK(d3);
+    CHECK(d4);
+    CHECK(a[0].y() > 0);  // bonds broke
+    CHECK(a[0].x() > 0);  // and some are left
+    CHECK(a == b);
+    CHECK(a == c);
+    CHECK(a == d);
+}
+
+TEST_CASE("Pair constants from the class table are those computed per pair", "[sim][contact]")
+{
+    // Eight radii: the pair constants come from a table of the pairs of
+    // classes. A ninth class (one fixed particle, apart from the others)
+    // makes the table one entry per pair; the others must move to the same bits.
+    auto run = [](bool ninth) {
+        Simulation s;
+        test::one_material(s, 2600, 1e8, 0.3, 0.4, 0.5, 0.05);
+        std::mt19937_64 rng(9);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int k = 0; k < 80; ++k)  // a 4 x 4 x 5 grid, 1.4 mm apart, just above the floor
+            s.particles.add(static_cast<Id>(k + 1), 0, Vec3(k % 4, (k / 4) % 4, k / 16 + 0.5) * 1.4e-3,
+                            0.5e-3 * (1.0 + 0.05 * (k % 8)), 0.55e-3 * (1.0 + 0.05 * (k % 8)));
+        if (ninth) {
+            s.particles.add(1000, 0, Vec3(0.0, 0.0, 12e-3), 0.5e-3 * 1.025, 0.55e-3 * 1.025);
+            s.particles.fixed.back() = 1;
+        }
+        s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+        s.settings.time_step = 5e-8;
+        s.initialise();
+        for (int k = 0; k < 80; ++k) s.particles.v[k] = Vec3(0.3 * u(rng), 0.3 * u(rng), -2.0);
+        for (int k = 0; k < 8000; ++k) s.step();
+        std::vector<Vec3> out;
+        for (int k = 0; k < 80; ++k) out.push_back(s.particles.x[k] + s.particles.omega[k]);
+        out.push_back(Vec3(static_cast<double>(s.contacts_in_touch()), 0, 0));
+        return out;
+    };
+    const auto a = run(false), b = run(true);
+    CHECK(a.back().x() > 10);  // the particles touch
+    CHECK(a == b);
 }
 
 TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit", "[sim]")

@@ -125,8 +125,11 @@ TEST_CASE("The drift kernel gives velocity Verlet's first half-step of the Eigen
     CHECK(turned > n / 2);  // the orientations did change
     CHECK(far_ref == 1);
     CHECK(far_vec == far_ref);
-    // The work, summed in another grouping, agrees to rounding.
-    CHECK(e_vec == Approx(e_ref).epsilon(1e-12));
+    // The work, in one call: the same sum in the same order.
+    State one = random_state(n);
+    int far_one = 0;
+    CHECK(kernel(one, 0, n, dt, lim2, far_one) == e_ref);
+    CHECK(e_vec == Approx(e_ref).epsilon(1e-12));  // in two runs: another grouping
     CHECK(e_ref != 0.0);
 }
 

@@ -76,18 +76,38 @@ struct ParallelBondOptions {
 /// dissipation tally of the simulation. With `energy_before`, a bond that
 /// breaks in this call gets there its elastic energy in the state before the
 /// call (resized to the bond count; other entries are left as they are).
-/// With `add_force` and `add_torque` (both or neither; arrays of one entry
-/// per particle), the loads are not stored in force_b / torque_a / torque_b:
-/// each intact bond adds them straight onto the two particles, -F and t_a
-/// onto a, +F and t_b onto b, in bond order. That runs on one thread, and it
-/// gives each particle the same sums, in the same order, as adding the
-/// stored loads bond by bond (the serial path of Simulation::compute_forces).
+/// With `direct`, the loads are not stored in force_b / torque_a / torque_b:
+/// each intact bond adds them onto its two particles, -F and t_a onto a, +F
+/// and t_b onto b, so that each particle receives its terms in bond order
+/// (see DirectLoads). That gives each particle the same sums, in the same
+/// order, as adding the stored loads bond by bond.
+struct DeferredLoad {
+    Index p;
+    double f[3], t[3];
+};
+/// Loads added straight onto the particles. The items (bonds, or contact
+/// pairs) are split into `parts` consecutive ranges, which may run on
+/// different threads. A particle's terms from part owner[p] (the first part
+/// with a term for it) are added at once; those of later parts wait in
+/// deferred[part], in item order, and are added after all parts, part by
+/// part. So each particle receives its terms in item order, and no two
+/// threads write the same particle.
+struct DirectLoads {
+    Vec3* force = nullptr;
+    Vec3* torque = nullptr;
+    const int* owner = nullptr;                    ///< per particle (-1: no term)
+    int parts = 1;
+    std::vector<DeferredLoad>* deferred = nullptr;  ///< `parts` buffers (scratch)
+};
+/// Part `part` of `parts` of n bonds: [first, last), whole blocks of the kernel.
+void bond_part_range(std::size_t n, int parts, int part, std::size_t& first, std::size_t& last);
+
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const std::vector<BondType>& types, double dt,
                                   const ParallelBondOptions& opt, std::vector<Vec3>* damp_force = nullptr,
                                   std::vector<Vec3>* damp_moment = nullptr,
-                                  std::vector<double>* energy_before = nullptr, Vec3* add_force = nullptr,
-                                  Vec3* add_torque = nullptr);
+                                  std::vector<double>* energy_before = nullptr,
+                                  const DirectLoads* direct = nullptr);
 
 /// Stresses of one bond state (for output and tests).
 struct BondStress {

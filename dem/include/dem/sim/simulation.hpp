@@ -182,6 +182,11 @@ public:
     std::vector<std::size_t> broken_by_type() const;
     /// Pairs currently in physical contact.
     std::size_t contacts_in_touch() const;
+    /// Whether the last force evaluation added the pair and bond loads
+    /// straight onto the particles (true), or stored them for the gather
+    /// (false: on several threads, when the threads' parts of the lists share
+    /// many particles). Both give the same bits; for tests and diagnostics.
+    bool direct_loads() const { return direct_; }
     /// Bond type index for a material pair, -1 when the pair does not bond.
     int bond_type_of(int mat_a, int mat_b) const;
 
@@ -199,7 +204,8 @@ private:
     /// Evaluates all forces at the current state. With `kick`, the gather
     /// loop also applies the second half-kick of velocity Verlet.
     void compute_forces(bool kick);
-    void pair_forces(bool serial);  // the pair contacts of compute_forces
+    void pair_forces(bool direct);  // the pair contacts of compute_forces
+    void update_owners(int parts);  // pair_owner_, bond_owner_ and direct_ for `parts` parts
     /// Advances the dissipation tally by this evaluation (after the kick).
     void tally_step(bool kick);
     /// Adds the pair and bond dissipation powers (and the spring energies) of this evaluation.
@@ -233,6 +239,14 @@ private:
     std::vector<std::uint8_t> prev_touch_;
     std::vector<int> pgather_off_, pgather_;    // CSR per particle: 2*k + side
     std::vector<int> bgather_off_, bgather_;
+    // Direct loads (compute_forces, DirectLoads in parallel_bond.hpp): per
+    // particle, the part (one per thread) that adds its pair terms and its
+    // bond terms; the later parts' terms wait in deferred_.
+    std::vector<int> pair_owner_, bond_owner_;
+    std::vector<std::vector<DeferredLoad>> deferred_;
+    bool direct_ = true;                 // false: too many deferred terms, use the gather
+    long list_version_ = 0;              // bumped when the pair list or the bonds change
+    long owner_key_[5] = {-1, -1, -1, -1, -1};  // parts, list version, n, pairs, bonds
     // Plane contacts: history per particle and plane.
     std::vector<Vec3> plane_xi_, plane_mr_;
     std::vector<std::uint8_t> plane_hist_;  // 1: the history may be non-zero (cleared when apart)
