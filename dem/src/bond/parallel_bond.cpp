@@ -85,7 +85,8 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const DirectLoads* direct)
 {
     if (direct && (!direct->force || !direct->torque || !direct->owner || !direct->deferred || direct->parts < 1))
-        throw std::invalid_argument("update_parallel_bonds: DirectLoads needs force, torque, owner, deferred and parts >= 1");
+        throw std::invalid_argument(
+            "update_parallel_bonds: DirectLoads needs force, torque, owner, deferred and parts >= 1");
     Vec3* const add_force = direct ? direct->force : nullptr;
     Vec3* const add_torque = direct ? direct->torque : nullptr;
     if (energy_before && energy_before->size() != bonds.size()) energy_before->resize(bonds.size(), 0.0);
@@ -115,148 +116,156 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
     const double* W = flat(p.omega);
     constexpr int kBlock = bond_kernel::kBlock;
     const long nblk = (nb + kBlock - 1) / kBlock;
-    // A load for a particle that an earlier part owns: kept, in order, for later.
-    auto defer = [&](int part, Index q, const Vec3& f, const Vec3& t) {
-        direct->deferred[part].push_back(DeferredLoad{q, {f[0], f[1], f[2]}, {t[0], t[1], t[2]}});
-    };
-    // One block of bonds; `part`: the part it belongs to with direct loads.
-    auto block = [&](long blk, int part) {
-        std::size_t n_broken = 0;
-        const long k0 = blk * kBlock;
-        const int m = static_cast<int>(std::min<long>(kBlock, nb - k0));
-        bond_kernel::BondBlock s;
-        for (int j = 0; j < m; ++j) {
-            const Index ia = bonds.a[k0 + j], ib = bonds.b[k0 + j];
-            const TypeConstants& t = tc[bonds.type[k0 + j]];
-            for (int c = 0; c < 3; ++c) {
-                s.d[c][j] = X[3 * ib + c] - X[3 * ia + c];
-                s.va[c][j] = V[3 * ia + c];
-                s.vb[c][j] = V[3 * ib + c];
-                s.wa[c][j] = W[3 * ia + c];
-                s.wb[c][j] = W[3 * ib + c];
-            }
-            s.ra[j] = p.radius[ia];
-            s.rb[j] = p.radius[ib];
-            s.Sn[j] = t.Sn;
-            s.St[j] = t.St;
-            s.zeta[j] = t.zeta;
-            s.inv_sig[j] = t.inv_sig;
-            s.inv_tau[j] = t.inv_tau;
-            s.live[j] = bonds.broken[k0 + j] ? 0.0 : 1.0;
-            if (any_damping) {
-                s.ms[j] = p.mass[ia] * p.mass[ib] / (p.mass[ia] + p.mass[ib]);
-                s.ins[j] = p.inertia[ia] * p.inertia[ib] / (p.inertia[ia] + p.inertia[ib]);
-            }
-        }
-        const bond_kernel::HistoryColumns h = history_from(bonds, k0);
-        bond_kernel::carry_history(s, m, h, dt);
-        bond_kernel::increment_and_load(s, m, h, &bonds.radius[k0], dt, abs_tension, any_damping);
-        // The strengths with their modifiers, and breakage (on the state
-        // before this update, which store_history then overwrites).
-        for (int j = 0; j < m; ++j) {
-            if (!(s.live[j] > 0.0)) continue;
-            const long k = k0 + j;
-            if (scatter || any_rate) {
-                const BondType& t = types[bonds.type[k]];
-                double f = scatter ? bonds.strength_factor[k] : 1.0;
-                if (any_rate && t.rate_coefficient > 0.0)
-                    f *= rate_strength_factor(t.rate_coefficient, std::fabs(s.vn[j]) / s.L[j], t.reference_rate);
-                if (f != 1.0) {
-                    const double g = 1.0 / f;
-                    s.u[j] = stress_against(s.sigma[j], s.tau[j], s.inv_sig[j] * g, s.inv_tau[j] * g).utilisation;
-                }
-            }
-            if (s.u[j] >= 1.0) {
-                if (energy_before)
-                    (*energy_before)[k] = parallel_bond_energy(bonds.Fn[k], bonds.Fs.get(k), bonds.Mt[k],
-                                                               bonds.Mb.get(k), bonds.radius[k],
-                                                               types[bonds.type[k]]);
-                bonds.broken[k] = 1;
-                bonds.force_b[k].setZero();
-                bonds.torque_a[k].setZero();
-                bonds.torque_b[k].setZero();
-                ++n_broken;
-            }
-        }
-        bond_kernel::store_history(s, m, h);
-        // The loads of the bonds that stay intact. Accumulating: the loads of
-        // a run of bonds with the same a (the store is sorted by a) are
-        // summed onto a's force and torque in registers, in bond order; b !=
-        // a, so the terms and their order are those of adding each one onto
-        // add_force[a] and add_torque[a] in turn.
-        Index cur = 0;
-        Vec3 f_cur = Vec3::Zero(), t_cur = Vec3::Zero();
-        bool have = false;
-        for (int j = 0; j < m; ++j) {
-            if (!(s.intact[j] > 0.0)) continue;
-            const long k = k0 + j;
-            if (want_damp) {
-                (*damp_force)[k] = any_damping ? Vec3(s.Fd[0][j], s.Fd[1][j], s.Fd[2][j]) : Vec3::Zero();
-                (*damp_moment)[k] = any_damping ? Vec3(s.Md[0][j], s.Md[1][j], s.Md[2][j]) : Vec3::Zero();
-            }
-            const Vec3 F(s.F[0][j], s.F[1][j], s.F[2][j]);
-            const Vec3 ta(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
-            const Vec3 tb(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
-            if (direct) {
-                const Index ia = bonds.a[k], ib = bonds.b[k];
-                if (direct->owner[ia] != part) {
-                    defer(part, ia, -F, ta);
-                } else {
-                    if (!have || ia != cur) {
-                        if (have) {
-                            add_force[cur] = f_cur;
-                            add_torque[cur] = t_cur;
-                        }
-                        cur = ia;
-                        f_cur = add_force[ia];
-                        t_cur = add_torque[ia];
-                        have = true;
-                    }
-                    f_cur -= F;
-                    t_cur += ta;
-                }
-                if (direct->owner[ib] != part) {
-                    defer(part, ib, F, tb);
-                } else if (have && ib == cur) {  // b is held in registers (a waits for an earlier part)
-                    f_cur += F;
-                    t_cur += tb;
-                } else {
-                    add_force[ib] += F;
-                    add_torque[ib] += tb;
-                }
-            } else {
-                bonds.force_b[k] = F;
-                bonds.torque_a[k] = ta;
-                bonds.torque_b[k] = tb;
-            }
-        }
-        if (have) {
-            add_force[cur] = f_cur;
-            add_torque[cur] = t_cur;
-        }
-        return n_broken;
-    };
+    // A load for a particle that an earlier part owns: kept, in order, for
+    // later (the buffers have room for all of them, see DirectLoads).
+    static thread_local std::vector<std::size_t> n_deferred_buffer;  // one per part; grows once
+    std::size_t* n_deferred = nullptr;
+    if (direct) {
+        n_deferred_buffer.assign(direct->parts, 0);
+        n_deferred = n_deferred_buffer.data();
+    }
+    const int parts = direct ? direct->parts : 1;
+    const bool shared = direct && parts > 1;  // a particle may belong to another part
+    // The work items: the parts (direct), each a run of whole blocks, or the blocks.
+    const long items = direct ? parts : nblk;
     std::size_t n_broken = 0;
-    if (!direct) {
-#pragma omp parallel for schedule(static) reduction(+ : n_broken)
-        for (long blk = 0; blk < nblk; ++blk) n_broken += block(blk, -1);
-        return n_broken;
+#pragma omp parallel for schedule(static) reduction(+ : n_broken) if (!direct || parts > 1)
+    for (long it = 0; it < items; ++it) {
+        const int part = direct ? static_cast<int>(it) : -1;
+        long blk_begin = it, blk_end = it + 1;
+        DeferredLoad* const wait = direct ? direct->deferred[part].data() : nullptr;
+        std::size_t n_wait = 0;
+        if (direct) {
+            std::size_t first, last;
+            bond_part_range(bonds.size(), parts, part, first, last);
+            blk_begin = static_cast<long>(first) / kBlock;
+            blk_end = (static_cast<long>(last) + kBlock - 1) / kBlock;
+        }
+        for (long blk = blk_begin; blk < blk_end; ++blk) {
+            const long k0 = blk * kBlock;
+            const int m = static_cast<int>(std::min<long>(kBlock, nb - k0));
+            bond_kernel::BondBlock s;
+            for (int j = 0; j < m; ++j) {
+                const Index ia = bonds.a[k0 + j], ib = bonds.b[k0 + j];
+                const TypeConstants& t = tc[bonds.type[k0 + j]];
+                for (int c = 0; c < 3; ++c) {
+                    s.d[c][j] = X[3 * ib + c] - X[3 * ia + c];
+                    s.va[c][j] = V[3 * ia + c];
+                    s.vb[c][j] = V[3 * ib + c];
+                    s.wa[c][j] = W[3 * ia + c];
+                    s.wb[c][j] = W[3 * ib + c];
+                }
+                s.ra[j] = p.radius[ia];
+                s.rb[j] = p.radius[ib];
+                s.Sn[j] = t.Sn;
+                s.St[j] = t.St;
+                s.zeta[j] = t.zeta;
+                s.inv_sig[j] = t.inv_sig;
+                s.inv_tau[j] = t.inv_tau;
+                s.live[j] = bonds.broken[k0 + j] ? 0.0 : 1.0;
+                if (any_damping) {
+                    s.ms[j] = p.mass[ia] * p.mass[ib] / (p.mass[ia] + p.mass[ib]);
+                    s.ins[j] = p.inertia[ia] * p.inertia[ib] / (p.inertia[ia] + p.inertia[ib]);
+                }
+            }
+            const bond_kernel::HistoryColumns h = history_from(bonds, k0);
+            bond_kernel::carry_history(s, m, h, dt);
+            bond_kernel::increment_and_load(s, m, h, &bonds.radius[k0], dt, abs_tension, any_damping);
+            // The strengths with their modifiers, and breakage (on the state
+            // before this update, which store_history then overwrites).
+            for (int j = 0; j < m; ++j) {
+                if (!(s.live[j] > 0.0)) continue;
+                const long k = k0 + j;
+                if (scatter || any_rate) {
+                    const BondType& t = types[bonds.type[k]];
+                    double f = scatter ? bonds.strength_factor[k] : 1.0;
+                    if (any_rate && t.rate_coefficient > 0.0)
+                        f *= rate_strength_factor(t.rate_coefficient, std::fabs(s.vn[j]) / s.L[j], t.reference_rate);
+                    if (f != 1.0) {
+                        const double g = 1.0 / f;
+                        s.u[j] = stress_against(s.sigma[j], s.tau[j], s.inv_sig[j] * g, s.inv_tau[j] * g).utilisation;
+                    }
+                }
+                if (s.u[j] >= 1.0) {
+                    if (energy_before)
+                        (*energy_before)[k] = parallel_bond_energy(bonds.Fn[k], bonds.Fs.get(k), bonds.Mt[k],
+                                                                   bonds.Mb.get(k), bonds.radius[k],
+                                                                   types[bonds.type[k]]);
+                    bonds.broken[k] = 1;
+                    bonds.force_b[k].setZero();
+                    bonds.torque_a[k].setZero();
+                    bonds.torque_b[k].setZero();
+                    ++n_broken;
+                }
+            }
+            bond_kernel::store_history(s, m, h);
+            // The loads of the bonds that stay intact. Accumulating: the loads of
+            // a run of bonds with the same a (the store is sorted by a) are
+            // summed onto a's force and torque in registers, in bond order; b !=
+            // a, so the terms and their order are those of adding each one onto
+            // add_force[a] and add_torque[a] in turn.
+            Index cur = 0;
+            Vec3 f_cur = Vec3::Zero(), t_cur = Vec3::Zero();
+            bool have = false;
+            for (int j = 0; j < m; ++j) {
+                if (!(s.intact[j] > 0.0)) continue;
+                const long k = k0 + j;
+                if (want_damp) {
+                    (*damp_force)[k] = any_damping ? Vec3(s.Fd[0][j], s.Fd[1][j], s.Fd[2][j]) : Vec3::Zero();
+                    (*damp_moment)[k] = any_damping ? Vec3(s.Md[0][j], s.Md[1][j], s.Md[2][j]) : Vec3::Zero();
+                }
+                const Vec3 F(s.F[0][j], s.F[1][j], s.F[2][j]);
+                const Vec3 ta(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
+                const Vec3 tb(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
+                if (direct) {
+                    const Index ia = bonds.a[k], ib = bonds.b[k];
+                    if (shared && direct->owner[ia] != part) {
+                        wait[n_wait++] = DeferredLoad{ia, {-F[0], -F[1], -F[2]}, {ta[0], ta[1], ta[2]}};
+                    } else {
+                        if (!have || ia != cur) {
+                            if (have) {
+                                add_force[cur] = f_cur;
+                                add_torque[cur] = t_cur;
+                            }
+                            cur = ia;
+                            f_cur = add_force[ia];
+                            t_cur = add_torque[ia];
+                            have = true;
+                        }
+                        f_cur -= F;
+                        t_cur += ta;
+                    }
+                    if (shared && direct->owner[ib] != part) {
+                        wait[n_wait++] = DeferredLoad{ib, {F[0], F[1], F[2]}, {tb[0], tb[1], tb[2]}};
+                    } else if (have && ib == cur) {  // b is held in registers (a waits for an earlier part)
+                        f_cur += F;
+                        t_cur += tb;
+                    } else {
+                        add_force[ib] += F;
+                        add_torque[ib] += tb;
+                    }
+                } else {
+                    bonds.force_b[k] = F;
+                    bonds.torque_a[k] = ta;
+                    bonds.torque_b[k] = tb;
+                }
+            }
+            if (have) {
+                add_force[cur] = f_cur;
+                add_torque[cur] = t_cur;
+            }
+        }
+        if (direct) n_deferred[part] = n_wait;
     }
-    const int parts = direct->parts;
-#pragma omp parallel for schedule(static, 1) reduction(+ : n_broken)
-    for (int part = 0; part < parts; ++part) {
-        direct->deferred[part].clear();
-        std::size_t first, last;
-        bond_part_range(bonds.size(), parts, part, first, last);
-        for (long blk = static_cast<long>(first) / kBlock; blk * kBlock < static_cast<long>(last); ++blk)
-            n_broken += block(blk, part);
-    }
+    if (!direct) return n_broken;
     for (int part = 1; part < parts; ++part)
-        for (const DeferredLoad& d : direct->deferred[part])
+        for (std::size_t q = 0; q < n_deferred[part]; ++q) {
+            const DeferredLoad& d = direct->deferred[part][q];
             for (int e = 0; e < 3; ++e) {
                 add_force[d.p][e] += d.f[e];
                 add_torque[d.p][e] += d.t[e];
             }
+        }
     return n_broken;
 }
 

@@ -17,6 +17,7 @@
 #endif
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 namespace dem {
 
@@ -554,7 +555,7 @@ void Simulation::compute_forces(bool kick)
         const Vec3* const te = p.t_ext.data();
         const double* const mass = p.mass.data();
         const long n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parts > 1)
         for (long i = 0; i < n; ++i) {
             f[i] = mass[i] * g + fe[i];
             t[i] = te[i];
@@ -860,13 +861,14 @@ void Simulation::pair_forces(bool direct)
     constexpr long chunk = 4096;  // pairs per scheduling unit of the gather
     const long nchunks = (np + chunk - 1) / chunk;
     const int parts = static_cast<int>(owner_key_[0]);
-#pragma omp parallel
+#pragma omp parallel if (!direct || parts > 1)
     {
         ck::PairBlock b;
         int m = 0;
         int part = -1;  // direct: the part being computed
         const int* const owner = pair_owner_.data();
-        std::vector<DeferredLoad>* const deferred = deferred_.data();
+        DeferredLoad* wait = nullptr;  // direct: the part's waiting terms (room for all, see update_owners)
+        std::size_t n_wait = 0;
         // Raw pointers: byte stores (pair_touch_) and Eigen's vector stores
         // may alias anything, so the vectors' own pointers would be reloaded
         // after each one.
@@ -882,7 +884,8 @@ void Simulation::pair_forces(bool direct)
         double* const fpd = flat(p.f);
         double* const tpd = flat(p.torque);
         double* const xid = flat(pair_xi_);
-        auto flush = [&]() {
+        // `Shared`: several parts, so a particle may belong to another part.
+        auto flush_as = [&](auto shared) {
             ck::hertz_mindlin_block(b, m, dt, coeffs, detail);
             // The tally terms, and the rolling torques added onto the block's.
             for (int q = 0; detail && q < m; ++q) {
@@ -929,9 +932,9 @@ void Simulation::pair_forces(bool direct)
                 const Index i = pr[k].i, j = pr[k].j;
                 for (int e = 0; e < 3; ++e) xid[3 * k + e] = b.xi[e][q];
                 if (direct) {
-                    if (owner[i] != part) {
-                        deferred[part].push_back(
-                            DeferredLoad{i, {b.F[0][q], b.F[1][q], b.F[2][q]}, {b.ti[0][q], b.ti[1][q], b.ti[2][q]}});
+                    if (shared && owner[i] != part) {
+                        wait[n_wait++] =
+                            DeferredLoad{i, {b.F[0][q], b.F[1][q], b.F[2][q]}, {b.ti[0][q], b.ti[1][q], b.ti[2][q]}};
                     } else {
                         if (!have || i != cur) {
                             for (int e = 0; have && e < 3; ++e) {
@@ -950,9 +953,9 @@ void Simulation::pair_forces(bool direct)
                             tc[e] += b.ti[e][q];
                         }
                     }
-                    if (owner[j] != part) {
-                        deferred[part].push_back(
-                            DeferredLoad{j, {-b.F[0][q], -b.F[1][q], -b.F[2][q]}, {b.tj[0][q], b.tj[1][q], b.tj[2][q]}});
+                    if (shared && owner[j] != part) {
+                        wait[n_wait++] =
+                            DeferredLoad{j, {-b.F[0][q], -b.F[1][q], -b.F[2][q]}, {b.tj[0][q], b.tj[1][q], b.tj[2][q]}};
                     } else {
                         // j may be the particle held in registers (when this
                         // pair's i waits for an earlier part).
@@ -976,7 +979,23 @@ void Simulation::pair_forces(bool direct)
             }
             m = 0;
         };
-        auto pack = [&](long k_begin, long k_end) {
+        auto flush = [&]() {
+            if (parts > 1)
+                flush_as(std::true_type{});
+            else
+                flush_as(std::false_type{});
+        };
+        // The work items: the parts (direct), or chunks of the list (gather).
+        const long items = direct ? parts : nchunks;
+#pragma omp for schedule(static)
+        for (long it = 0; it < items; ++it) {
+            const long k_begin = direct ? np * it / parts : it * chunk;
+            const long k_end = direct ? np * (it + 1) / parts : std::min(np, (it + 1) * chunk);
+            if (direct) {
+                part = static_cast<int>(it);
+                wait = deferred_[it].data();
+                n_wait = 0;
+            }
             for (long k = k_begin; k < k_end; ++k) {
                 const Index i = pr[k].i, j = pr[k].j;
                 const Vec3 d = x[j] - x[i];
@@ -1003,30 +1022,22 @@ void Simulation::pair_forces(bool direct)
                 b.pair[m++] = static_cast<int>(k);
                 if (m == ck::kBlock) flush();
             }
-        };
-        if (direct) {
-#pragma omp for schedule(static, 1)
-            for (int pt = 0; pt < parts; ++pt) {
-                part = pt;
-                deferred[pt].clear();
-                pack(np * pt / parts, np * (pt + 1) / parts);
-                if (m > 0) flush();  // a part's last block is its own
-            }
-        } else {
-#pragma omp for schedule(static) nowait
-            for (long c = 0; c < nchunks; ++c) pack(c * chunk, std::min(np, (c + 1) * chunk));
-            if (m > 0) flush();
+            if (direct && m > 0) flush();  // a part's last block is its own
+            if (direct) deferred_n_[it] = n_wait;
         }
+        if (m > 0) flush();
     }
     if (!direct) return;
     Vec3* const f = p.f.data();
     Vec3* const t = p.torque.data();
     for (int pt = 1; pt < parts; ++pt)
-        for (const DeferredLoad& d : deferred_[pt])
+        for (std::size_t q = 0; q < deferred_n_[pt]; ++q) {
+            const DeferredLoad& d = deferred_[pt][q];
             for (int e = 0; e < 3; ++e) {
                 f[d.p][e] += d.f[e];
                 t[d.p][e] += d.t[e];
             }
+        }
 }
 
 void Simulation::update_owners(int parts)
@@ -1038,29 +1049,35 @@ void Simulation::update_owners(int parts)
     const std::size_t n = particles.size();
     pair_owner_.assign(n, -1);
     bond_owner_.assign(n, -1);
-    if (deferred_.size() < static_cast<std::size_t>(parts)) deferred_.resize(parts);
     // The owner of a particle is the first part with a term for it; count
-    // the terms that must wait for an earlier part.
+    // the terms that must wait for an earlier part, per part and list, and
+    // make room for them.
     long terms = 0, waiting = 0;
-    auto own = [&](std::vector<int>& owner, Index q, int part) {
+    std::vector<long> pair_wait(parts, 0), bond_wait(parts, 0);
+    auto own = [&](std::vector<int>& owner, std::vector<long>& wait, Index q, int part) {
         if (owner[q] < 0) owner[q] = part;
+        wait[part] += owner[q] != part;
         waiting += owner[q] != part;
         ++terms;
     };
     const long np = static_cast<long>(pairs_.size());
     for (int part = 0; part < parts; ++part)
         for (long k = np * part / parts; k < np * (part + 1) / parts; ++k) {
-            own(pair_owner_, pairs_[k].i, part);
-            own(pair_owner_, pairs_[k].j, part);
+            own(pair_owner_, pair_wait, pairs_[k].i, part);
+            own(pair_owner_, pair_wait, pairs_[k].j, part);
         }
     for (int part = 0; part < parts; ++part) {
         std::size_t first, last;
         bond_part_range(bonds.size(), parts, part, first, last);
         for (std::size_t k = first; k < last; ++k) {
-            own(bond_owner_, bonds.a[k], part);
-            own(bond_owner_, bonds.b[k], part);
+            own(bond_owner_, bond_wait, bonds.a[k], part);
+            own(bond_owner_, bond_wait, bonds.b[k], part);
         }
     }
+    deferred_.resize(parts);
+    deferred_n_.assign(parts, 0);
+    for (int part = 0; part < parts; ++part)
+        deferred_[part].resize(static_cast<std::size_t>(std::max(pair_wait[part], bond_wait[part])));
     // The waiting terms are added on one thread after their phase: with
     // many of them (a storage order far from spatial) the gather is faster.
     direct_ = parts == 1 || 8 * waiting <= terms;

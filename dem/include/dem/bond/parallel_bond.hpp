@@ -95,9 +95,11 @@ struct DeferredLoad {
 struct DirectLoads {
     Vec3* force = nullptr;
     Vec3* torque = nullptr;
-    const int* owner = nullptr;                    ///< per particle (-1: no term)
+    const int* owner = nullptr;  ///< per particle (-1: no term)
     int parts = 1;
-    std::vector<DeferredLoad>* deferred = nullptr;  ///< `parts` buffers (scratch)
+    /// `parts` buffers (scratch), each with room for every term of its part
+    /// that may wait (no allocation, and no call, in the loop).
+    std::vector<DeferredLoad>* deferred = nullptr;
 };
 /// Part `part` of `parts` of n bonds: [first, last), whole blocks of the kernel.
 void bond_part_range(std::size_t n, int parts, int part, std::size_t& first, std::size_t& last);

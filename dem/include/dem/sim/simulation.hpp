@@ -243,7 +243,8 @@ private:
     // particle, the part (one per thread) that adds its pair terms and its
     // bond terms; the later parts' terms wait in deferred_.
     std::vector<int> pair_owner_, bond_owner_;
-    std::vector<std::vector<DeferredLoad>> deferred_;
+    std::vector<std::vector<DeferredLoad>> deferred_;  // per part, room for its waiting terms
+    std::vector<std::size_t> deferred_n_;              // per part, the pair terms waiting
     bool direct_ = true;                 // false: too many deferred terms, use the gather
     long list_version_ = 0;              // bumped when the pair list or the bonds change
     long owner_key_[5] = {-1, -1, -1, -1, -1};  // parts, list version, n, pairs, bonds
