@@ -67,6 +67,59 @@ bond_kernel::HistoryColumns history_from(BondStore& b, long k0)
             {&b.n_prev.x[k0], &b.n_prev.y[k0], &b.n_prev.z[k0]}};
 }
 
+// The loads of a block's intact bonds, added onto the particles (DirectLoads):
+// -F and t_a onto a, +F and t_b onto b. The loads of a run of bonds with the
+// same a (the store is sorted by the id pair) are summed onto a's force and
+// torque in registers, in bond order; b != a, so the terms and their order
+// are those of adding each one onto force[a] and torque[a] in turn. `Shared`:
+// a particle that an earlier part owns gets its term later, in order, from
+// `wait`. (A function of its own: inline in the bond loop, its registers
+// spilled.)
+template <bool Shared>
+void add_block_loads(const bond_kernel::BondBlock& s, int m, const Index* A, const Index* B, Vec3* force,
+                     Vec3* torque, const int* owner, int part, DeferredLoad* wait, std::size_t& n_wait)
+{
+    Index cur = 0;
+    Vec3 f_cur = Vec3::Zero(), t_cur = Vec3::Zero();
+    bool have = false;
+    for (int j = 0; j < m; ++j) {
+        if (!(s.intact[j] > 0.0)) continue;
+        const Vec3 F(s.F[0][j], s.F[1][j], s.F[2][j]);
+        const Vec3 ta(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
+        const Vec3 tb(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
+        const Index ia = A[j], ib = B[j];
+        if (Shared && owner[ia] != part) {
+            wait[n_wait++] = DeferredLoad{ia, {-F[0], -F[1], -F[2]}, {ta[0], ta[1], ta[2]}};
+        } else {
+            if (!have || ia != cur) {
+                if (have) {
+                    force[cur] = f_cur;
+                    torque[cur] = t_cur;
+                }
+                cur = ia;
+                f_cur = force[ia];
+                t_cur = torque[ia];
+                have = true;
+            }
+            f_cur -= F;
+            t_cur += ta;
+        }
+        if (Shared && owner[ib] != part) {
+            wait[n_wait++] = DeferredLoad{ib, {F[0], F[1], F[2]}, {tb[0], tb[1], tb[2]}};
+        } else if (Shared && have && ib == cur) {  // b is held in registers (its a waits)
+            f_cur += F;
+            t_cur += tb;
+        } else {
+            force[ib] += F;
+            torque[ib] += tb;
+        }
+    }
+    if (have) {
+        force[cur] = f_cur;
+        torque[cur] = t_cur;
+    }
+}
+
 }  // namespace
 
 void bond_part_range(std::size_t n, int parts, int part, std::size_t& first, std::size_t& last)
@@ -199,60 +252,27 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                 }
             }
             bond_kernel::store_history(s, m, h);
-            // The loads of the bonds that stay intact. Accumulating: the loads of
-            // a run of bonds with the same a (the store is sorted by a) are
-            // summed onto a's force and torque in registers, in bond order; b !=
-            // a, so the terms and their order are those of adding each one onto
-            // add_force[a] and add_torque[a] in turn.
-            Index cur = 0;
-            Vec3 f_cur = Vec3::Zero(), t_cur = Vec3::Zero();
-            bool have = false;
-            for (int j = 0; j < m; ++j) {
+            // The loads of the bonds that stay intact.
+            for (int j = 0; want_damp && j < m; ++j) {
                 if (!(s.intact[j] > 0.0)) continue;
                 const long k = k0 + j;
-                if (want_damp) {
-                    (*damp_force)[k] = any_damping ? Vec3(s.Fd[0][j], s.Fd[1][j], s.Fd[2][j]) : Vec3::Zero();
-                    (*damp_moment)[k] = any_damping ? Vec3(s.Md[0][j], s.Md[1][j], s.Md[2][j]) : Vec3::Zero();
-                }
-                const Vec3 F(s.F[0][j], s.F[1][j], s.F[2][j]);
-                const Vec3 ta(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
-                const Vec3 tb(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
-                if (direct) {
-                    const Index ia = bonds.a[k], ib = bonds.b[k];
-                    if (shared && direct->owner[ia] != part) {
-                        wait[n_wait++] = DeferredLoad{ia, {-F[0], -F[1], -F[2]}, {ta[0], ta[1], ta[2]}};
-                    } else {
-                        if (!have || ia != cur) {
-                            if (have) {
-                                add_force[cur] = f_cur;
-                                add_torque[cur] = t_cur;
-                            }
-                            cur = ia;
-                            f_cur = add_force[ia];
-                            t_cur = add_torque[ia];
-                            have = true;
-                        }
-                        f_cur -= F;
-                        t_cur += ta;
-                    }
-                    if (shared && direct->owner[ib] != part) {
-                        wait[n_wait++] = DeferredLoad{ib, {F[0], F[1], F[2]}, {tb[0], tb[1], tb[2]}};
-                    } else if (have && ib == cur) {  // b is held in registers (a waits for an earlier part)
-                        f_cur += F;
-                        t_cur += tb;
-                    } else {
-                        add_force[ib] += F;
-                        add_torque[ib] += tb;
-                    }
-                } else {
-                    bonds.force_b[k] = F;
-                    bonds.torque_a[k] = ta;
-                    bonds.torque_b[k] = tb;
-                }
+                (*damp_force)[k] = any_damping ? Vec3(s.Fd[0][j], s.Fd[1][j], s.Fd[2][j]) : Vec3::Zero();
+                (*damp_moment)[k] = any_damping ? Vec3(s.Md[0][j], s.Md[1][j], s.Md[2][j]) : Vec3::Zero();
             }
-            if (have) {
-                add_force[cur] = f_cur;
-                add_torque[cur] = t_cur;
+            if (!direct) {
+                for (int j = 0; j < m; ++j) {
+                    if (!(s.intact[j] > 0.0)) continue;
+                    const long k = k0 + j;
+                    bonds.force_b[k] = Vec3(s.F[0][j], s.F[1][j], s.F[2][j]);
+                    bonds.torque_a[k] = Vec3(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
+                    bonds.torque_b[k] = Vec3(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
+                }
+            } else if (shared) {
+                add_block_loads<true>(s, m, &bonds.a[k0], &bonds.b[k0], add_force, add_torque, direct->owner, part, wait,
+                                      n_wait);
+            } else {
+                add_block_loads<false>(s, m, &bonds.a[k0], &bonds.b[k0], add_force, add_torque, nullptr, part, wait,
+                                       n_wait);
             }
         }
         if (direct) n_deferred[part] = n_wait;

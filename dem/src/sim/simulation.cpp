@@ -956,15 +956,17 @@ void Simulation::pair_forces(bool direct)
                     if (shared && owner[j] != part) {
                         wait[n_wait++] =
                             DeferredLoad{j, {-b.F[0][q], -b.F[1][q], -b.F[2][q]}, {b.tj[0][q], b.tj[1][q], b.tj[2][q]}};
-                    } else {
-                        // j may be the particle held in registers (when this
-                        // pair's i waits for an earlier part).
-                        const bool held = have && j == cur;
-                        double* const fj = held ? fc : fpd + 3 * j;
-                        double* const tj = held ? tc : tpd + 3 * j;
+                    } else if (shared && have && j == cur) {
+                        // j is the particle held in registers (this pair's i
+                        // waits for an earlier part).
                         for (int e = 0; e < 3; ++e) {
-                            fj[e] -= b.F[e][q];
-                            tj[e] += b.tj[e][q];
+                            fc[e] -= b.F[e][q];
+                            tc[e] += b.tj[e][q];
+                        }
+                    } else {
+                        for (int e = 0; e < 3; ++e) {
+                            fpd[3 * j + e] -= b.F[e][q];
+                            tpd[3 * j + e] += b.tj[e][q];
                         }
                     }
                 } else {
