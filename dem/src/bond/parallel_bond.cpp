@@ -137,9 +137,10 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   std::vector<Vec3>* damp_moment, std::vector<double>* energy_before,
                                   const DirectLoads* direct)
 {
-    if (direct && (!direct->force || !direct->torque || !direct->owner || !direct->deferred || direct->parts < 1))
+    if (direct && (!direct->force || !direct->torque || !direct->deferred || direct->parts < 1
+                   || (direct->parts > 1 && !direct->owner)))
         throw std::invalid_argument(
-            "update_parallel_bonds: DirectLoads needs force, torque, owner, deferred and parts >= 1");
+            "update_parallel_bonds: DirectLoads needs force, torque, deferred, parts >= 1 and, with parts > 1, owner");
     Vec3* const add_force = direct ? direct->force : nullptr;
     Vec3* const add_torque = direct ? direct->torque : nullptr;
     if (energy_before && energy_before->size() != bonds.size()) energy_before->resize(bonds.size(), 0.0);

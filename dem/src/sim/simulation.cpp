@@ -580,7 +580,8 @@ void Simulation::compute_forces(bool kick)
     const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options,
                                                       bond_damping ? &bond_fd_ : nullptr,
                                                       bond_damping ? &bond_md_ : nullptr,
-                                                      tally ? &bond_u_before_ : nullptr, direct ? &dl : nullptr);
+                                                      tally ? &bond_u_before_ : nullptr,
+                                                      direct && bonds.size() > 0 ? &dl : nullptr);
 
     const std::size_t n = p.size();
     const std::size_t npl = planes.size(), nw = npl + meshes.size();
@@ -956,14 +957,10 @@ void Simulation::pair_forces(bool direct)
                     if (shared && owner[j] != part) {
                         wait[n_wait++] =
                             DeferredLoad{j, {-b.F[0][q], -b.F[1][q], -b.F[2][q]}, {b.tj[0][q], b.tj[1][q], b.tj[2][q]}};
-                    } else if (shared && have && j == cur) {
-                        // j is the particle held in registers (this pair's i
-                        // waits for an earlier part).
-                        for (int e = 0; e < 3; ++e) {
-                            fc[e] -= b.F[e][q];
-                            tc[e] += b.tj[e][q];
-                        }
                     } else {
+                        // j is never the particle held in registers: pairs are
+                        // sorted by (id_i, id_j) with id_i < id_j, so id[cur] <=
+                        // id[i] < id[j].
                         for (int e = 0; e < 3; ++e) {
                             fpd[3 * j + e] -= b.F[e][q];
                             tpd[3 * j + e] += b.tj[e][q];
@@ -1048,6 +1045,13 @@ void Simulation::update_owners(int parts)
                          static_cast<long>(pairs_.size()), static_cast<long>(bonds.size())};
     if (std::equal(key, key + 5, owner_key_)) return;
     std::copy(key, key + 5, owner_key_);
+    waiting_ = 0;
+    deferred_.resize(parts);
+    deferred_n_.assign(parts, 0);
+    if (parts == 1) {  // one part owns every particle: nothing waits
+        direct_ = true;
+        return;
+    }
     const std::size_t n = particles.size();
     pair_owner_.assign(n, -1);
     bond_owner_.assign(n, -1);
@@ -1076,10 +1080,9 @@ void Simulation::update_owners(int parts)
             own(bond_owner_, bond_wait, bonds.b[k], part);
         }
     }
-    deferred_.resize(parts);
-    deferred_n_.assign(parts, 0);
     for (int part = 0; part < parts; ++part)
         deferred_[part].resize(static_cast<std::size_t>(std::max(pair_wait[part], bond_wait[part])));
+    waiting_ = static_cast<std::size_t>(waiting);
     // The waiting terms are added on one thread after their phase: with
     // many of them (a storage order far from spatial) the gather is faster.
     direct_ = parts == 1 || 8 * waiting <= terms;

@@ -187,7 +187,7 @@ TEST_CASE("Results are bit-identical for any storage order and thread count", "[
 namespace {
 // A bonded block stored in lattice (id) order, thrown at a floor; its state
 // by id, and whether the loads went straight onto the particles.
-std::vector<Vec3> run_lattice(int threads, bool& direct)
+std::vector<Vec3> run_lattice(int threads, bool& direct, std::size_t& waiting)
 {
     omp_set_num_threads(threads);
     Simulation s;
@@ -206,6 +206,7 @@ std::vector<Vec3> run_lattice(int threads, bool& direct)
     for (auto& v : s.particles.v) v = Vec3(0.3, 0.1, -5.0);
     for (int k = 0; k < 2000; ++k) s.step();
     direct = s.direct_loads();
+    waiting = s.waiting_loads();
     std::vector<Vec3> by_id(id);
     for (std::size_t i = 0; i < s.particles.size(); ++i) by_id[s.particles.id[i]] = s.particles.x[i] + s.particles.omega[i];
     by_id[0] = Vec3(static_cast<double>(s.intact_bonds()), static_cast<double>(s.break_events().size()), 0);
@@ -219,16 +220,37 @@ TEST_CASE("Loads added straight onto the particles by several threads give the o
     // Each thread takes a part of the pair and bond lists; a particle that an
     // earlier part also loads gets the later terms after that part, in order.
     bool d1 = false, d2 = false, d3 = false, d4 = false;
-    const auto a = run_lattice(1, d1), b = run_lattice(2, d2), c = run_lattice(3, d3), d = run_lattice(4, d4);
+    std::size_t w1 = 0, w2 = 0, w3 = 0, w4 = 0;
+    const auto a = run_lattice(1, d1, w1), b = run_lattice(2, d2, w2), c = run_lattice(3, d3, w3),
+               d = run_lattice(4, d4, w4);
     CHECK(d1);
     CHECK(d2);
     CHECK(d3);
     CHECK(d4);
+    CHECK(w1 == 0);  // one part: nothing waits
+    CHECK(w2 > 0);   // the later parts' terms for shared particles wait
+    CHECK(w4 > w2);
     CHECK(a[0].y() > 0);  // bonds broke
     CHECK(a[0].x() > 0);  // and some are left
     CHECK(a == b);
     CHECK(a == c);
     CHECK(a == d);
+}
+
+TEST_CASE("A simulation without particles steps", "[sim]")
+{
+    for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        Simulation s;
+        test::one_material(s, 2600, 1e8, 0.3, 0.4, 0.5, 0.05);
+        s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+        s.settings.time_step = 1e-7;
+        s.initialise();
+        for (int k = 0; k < 3; ++k) s.step();
+        CHECK(s.time() == Approx(3e-7));
+        CHECK(s.contacts_in_touch() == 0);
+    }
+    omp_set_num_threads(omp_get_num_procs());
 }
 
 TEST_CASE("Pair constants from the class table are those computed per pair", "[sim][contact]")

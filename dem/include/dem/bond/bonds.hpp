@@ -62,8 +62,9 @@ struct BondStore {
     /// the two particle ids, so it is re-derived (Simulation::index_bonds)
     /// rather than stored in checkpoints.
     std::vector<double> strength_factor;
-    // Per-step outputs (one Vec3 each, as the per-particle gather of
-    // Simulation::compute_forces adds them).
+    // Per-step outputs of the gather path only (one Vec3 each, as the
+    // per-particle gather of Simulation::compute_forces adds them); left as
+    // they were when the loads go straight onto the particles.
     std::vector<Vec3> force_b, torque_a, torque_b;
 
     std::size_t size() const { return a.size(); }

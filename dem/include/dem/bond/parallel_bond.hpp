@@ -65,6 +65,33 @@ struct ParallelBondOptions {
     std::uint64_t scatter_seed = 1; ///< seed of the Weibull strength factors
 };
 
+/// A load kept for later: force and torque for particle p.
+struct DeferredLoad {
+    Index p;
+    double f[3], t[3];
+};
+/// Loads added straight onto the particles. The items (bonds, or contact
+/// pairs) are split into `parts` consecutive ranges, which may run on
+/// different threads. A particle's terms from part owner[p] (the first part
+/// with a term for it) are added at once; those of later parts wait in
+/// deferred[part], in item order, and are added after all parts, part by
+/// part. So each particle receives its terms in item order, and no two
+/// threads write the same particle. The caller computes the owners over all
+/// items (broken or not) with the same partition (bond_part_range for
+/// bonds), and gives each buffer room for all of its part's terms for
+/// particles it does not own: nothing checks this in the loop.
+struct DirectLoads {
+    Vec3* force = nullptr;
+    Vec3* torque = nullptr;
+    const int* owner = nullptr;  ///< per particle (-1: no term); not read with one part
+    int parts = 1;
+    /// `parts` buffers (scratch), each with room for every term of its part
+    /// that may wait (no allocation, and no call, in the loop).
+    std::vector<DeferredLoad>* deferred = nullptr;
+};
+/// Part `part` of `parts` of n bonds: [first, last), whole blocks of the kernel.
+void bond_part_range(std::size_t n, int parts, int part, std::size_t& first, std::size_t& last);
+
 /// Updates every intact bond by one step dt, writes its loads into
 /// bonds.force_b / torque_a / torque_b and flags the bonds that break.
 /// Returns the number of bonds that broke in this call. Thread-parallel;
@@ -81,29 +108,6 @@ struct ParallelBondOptions {
 /// and t_b onto b, so that each particle receives its terms in bond order
 /// (see DirectLoads). That gives each particle the same sums, in the same
 /// order, as adding the stored loads bond by bond.
-struct DeferredLoad {
-    Index p;
-    double f[3], t[3];
-};
-/// Loads added straight onto the particles. The items (bonds, or contact
-/// pairs) are split into `parts` consecutive ranges, which may run on
-/// different threads. A particle's terms from part owner[p] (the first part
-/// with a term for it) are added at once; those of later parts wait in
-/// deferred[part], in item order, and are added after all parts, part by
-/// part. So each particle receives its terms in item order, and no two
-/// threads write the same particle.
-struct DirectLoads {
-    Vec3* force = nullptr;
-    Vec3* torque = nullptr;
-    const int* owner = nullptr;  ///< per particle (-1: no term)
-    int parts = 1;
-    /// `parts` buffers (scratch), each with room for every term of its part
-    /// that may wait (no allocation, and no call, in the loop).
-    std::vector<DeferredLoad>* deferred = nullptr;
-};
-/// Part `part` of `parts` of n bonds: [first, last), whole blocks of the kernel.
-void bond_part_range(std::size_t n, int parts, int part, std::size_t& first, std::size_t& last);
-
 std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                                   const std::vector<BondType>& types, double dt,
                                   const ParallelBondOptions& opt, std::vector<Vec3>* damp_force = nullptr,

@@ -187,6 +187,9 @@ public:
     /// (false: on several threads, when the threads' parts of the lists share
     /// many particles). Both give the same bits; for tests and diagnostics.
     bool direct_loads() const { return direct_; }
+    /// The pair and bond terms that wait for an earlier thread's part (at
+    /// most; see compute_forces), for tests and diagnostics.
+    std::size_t waiting_loads() const { return waiting_; }
     /// Bond type index for a material pair, -1 when the pair does not bond.
     int bond_type_of(int mat_a, int mat_b) const;
 
@@ -246,6 +249,7 @@ private:
     std::vector<std::vector<DeferredLoad>> deferred_;  // per part, room for its waiting terms
     std::vector<std::size_t> deferred_n_;              // per part, the pair terms waiting
     bool direct_ = true;                 // false: too many deferred terms, use the gather
+    std::size_t waiting_ = 0;            // terms that may wait (over all pairs and bonds)
     long list_version_ = 0;              // bumped when the pair list or the bonds change
     long owner_key_[5] = {-1, -1, -1, -1, -1};  // parts, list version, n, pairs, bonds
     // Plane contacts: history per particle and plane.
