@@ -27,6 +27,16 @@ inline void head_on_pair(Simulation& s, double r, double v0)
     s.settings.gravity = Vec3::Zero();
 }
 
+/// The state by id (x + omega, index 0 unused) for bit comparisons between
+/// runs, with the intact and broken bond counts in entry 0.
+inline std::vector<Vec3> state_by_id(const Simulation& s, std::size_t max_id)
+{
+    std::vector<Vec3> by_id(max_id + 1);
+    for (std::size_t i = 0; i < s.particles.size(); ++i) by_id[s.particles.id[i]] = s.particles.x[i] + s.particles.omega[i];
+    by_id[0] = Vec3(static_cast<double>(s.intact_bonds()), static_cast<double>(s.break_events().size()), 0);
+    return by_id;
+}
+
 inline BondType bond_type(double Sn, double St, double sig, double tau, double lambda = 1.0, double zeta = 0.0)
 {
     BondType t;

@@ -48,9 +48,6 @@ static_assert(bond_kernel::pi == pi, "the kernel's pi is dem::pi");
 
 namespace {
 
-// The columns of a std::vector<Vec3> as one double array (x0 y0 z0 x1 ...).
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-inline const double* flat(const std::vector<Vec3>& v) { return v.empty() ? nullptr : v[0].data(); }
 
 // The constants of one bond type that the kernel gathers per bond.
 struct TypeConstants {
@@ -278,16 +275,21 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
         }
         if (direct) n_deferred[part] = n_wait;
     }
-    if (!direct) return n_broken;
+    if (direct) add_waiting_loads(add_force, add_torque, direct->deferred, n_deferred, parts);
+    return n_broken;
+}
+
+void add_waiting_loads(Vec3* force, Vec3* torque, const std::vector<DeferredLoad>* deferred,
+                       const std::size_t* count, int parts)
+{
     for (int part = 1; part < parts; ++part)
-        for (std::size_t q = 0; q < n_deferred[part]; ++q) {
-            const DeferredLoad& d = direct->deferred[part][q];
+        for (std::size_t q = 0; q < count[part]; ++q) {
+            const DeferredLoad& d = deferred[part][q];
             for (int e = 0; e < 3; ++e) {
-                add_force[d.p][e] += d.f[e];
-                add_torque[d.p][e] += d.t[e];
+                force[d.p][e] += d.f[e];
+                torque[d.p][e] += d.t[e];
             }
         }
-    return n_broken;
 }
 
 }  // namespace dem

@@ -2,6 +2,7 @@
 
 #include "dem/bond/strength_scatter.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
+#include "dem/core/vec3_columns.hpp"
 
 #include "src/contact/contact_block.hpp"
 #include "src/sim/drift_block.hpp"
@@ -24,11 +25,6 @@ namespace dem {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-// The doubles of a std::vector<Vec3> (x0 y0 z0 x1 ...), for the raw loops.
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-inline double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
-inline const double* flat(const std::vector<Vec3>& v) { return reinterpret_cast<const double*>(v.data()); }
 
 std::string fmt(double v)
 {
@@ -562,7 +558,7 @@ void Simulation::compute_forces(bool kick)
         }
     }
 
-    pair_forces(direct);
+    pair_forces(direct, parts);
 
     bool bond_damping = false;
     for (const BondType& bt : bond_types) bond_damping = bond_damping || bt.damping_ratio > 0.0;
@@ -837,7 +833,7 @@ void Simulation::compute_forces(bool kick)
     if (n_broke > 0) record_breaks();
 }
 
-void Simulation::pair_forces(bool direct)
+void Simulation::pair_forces(bool direct, int parts)
 {
     namespace ck = contact_kernel;
     const bool tally = settings.dissipation_tally;
@@ -861,7 +857,6 @@ void Simulation::pair_forces(bool direct)
     // thread, see compute_forces) or stored for the gather.
     constexpr long chunk = 4096;  // pairs per scheduling unit of the gather
     const long nchunks = (np + chunk - 1) / chunk;
-    const int parts = static_cast<int>(owner_key_[0]);
 #pragma omp parallel if (!direct || parts > 1)
     {
         ck::PairBlock b;
@@ -1026,17 +1021,7 @@ void Simulation::pair_forces(bool direct)
         }
         if (m > 0) flush();
     }
-    if (!direct) return;
-    Vec3* const f = p.f.data();
-    Vec3* const t = p.torque.data();
-    for (int pt = 1; pt < parts; ++pt)
-        for (std::size_t q = 0; q < deferred_n_[pt]; ++q) {
-            const DeferredLoad& d = deferred_[pt][q];
-            for (int e = 0; e < 3; ++e) {
-                f[d.p][e] += d.f[e];
-                t[d.p][e] += d.t[e];
-            }
-        }
+    if (direct) add_waiting_loads(p.f.data(), p.torque.data(), deferred_.data(), deferred_n_.data(), parts);
 }
 
 void Simulation::update_owners(int parts)

@@ -158,11 +158,8 @@ std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool*
     for (auto& v : s.particles.v) v = Vec3(0, 0, -1.5);
     for (int k = 0; k < steps; ++k) s.step();
     if (direct) *direct = s.direct_loads();
-    std::vector<Vec3> by_id(201);
-    for (std::size_t i = 0; i < s.particles.size(); ++i) by_id[s.particles.id[i]] = s.particles.x[i] + s.particles.omega[i];
-    by_id[0] = Vec3(static_cast<double>(s.intact_bonds()), static_cast<double>(s.break_events().size()), 0);
     omp_set_num_threads(omp_get_num_procs());
-    return by_id;
+    return test::state_by_id(s, 200);
 }
 }  // namespace
 
@@ -207,11 +204,8 @@ std::vector<Vec3> run_lattice(int threads, bool& direct, std::size_t& waiting)
     for (int k = 0; k < 2000; ++k) s.step();
     direct = s.direct_loads();
     waiting = s.waiting_loads();
-    std::vector<Vec3> by_id(id);
-    for (std::size_t i = 0; i < s.particles.size(); ++i) by_id[s.particles.id[i]] = s.particles.x[i] + s.particles.omega[i];
-    by_id[0] = Vec3(static_cast<double>(s.intact_bonds()), static_cast<double>(s.break_events().size()), 0);
     omp_set_num_threads(omp_get_num_procs());
-    return by_id;
+    return test::state_by_id(s, id - 1);
 }
 }  // namespace
 

@@ -89,6 +89,10 @@ struct DirectLoads {
     /// that may wait (no allocation, and no call, in the loop).
     std::vector<DeferredLoad>* deferred = nullptr;
 };
+/// Adds the waiting terms of parts 1 .. parts-1 (count[part] each), part by
+/// part and in order, onto force and torque: the end of a DirectLoads phase.
+void add_waiting_loads(Vec3* force, Vec3* torque, const std::vector<DeferredLoad>* deferred,
+                       const std::size_t* count, int parts);
 /// Part `part` of `parts` of n bonds: [first, last), whole blocks of the kernel.
 void bond_part_range(std::size_t n, int parts, int part, std::size_t& first, std::size_t& last);
 

@@ -9,6 +9,11 @@
 
 namespace dem {
 
+/// The doubles of a std::vector<Vec3> (x0 y0 z0 x1 ...), for raw loops.
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+inline double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+inline const double* flat(const std::vector<Vec3>& v) { return reinterpret_cast<const double*>(v.data()); }
+
 struct Vec3Columns {
     std::vector<double> x, y, z;
 

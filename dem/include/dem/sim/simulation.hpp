@@ -207,7 +207,7 @@ private:
     /// Evaluates all forces at the current state. With `kick`, the gather
     /// loop also applies the second half-kick of velocity Verlet.
     void compute_forces(bool kick);
-    void pair_forces(bool direct);  // the pair contacts of compute_forces
+    void pair_forces(bool direct, int parts);  // the pair contacts of compute_forces
     void update_owners(int parts);  // pair_owner_, bond_owner_ and direct_ for `parts` parts
     /// Advances the dissipation tally by this evaluation (after the kick).
     void tally_step(bool kick);
