@@ -244,13 +244,9 @@ int cmd_bench(int argc, char** argv)
             const std::size_t bonds0 = sim.intact_bonds();
             const std::size_t touch0 = sim.contacts_in_touch();
 
-            double max_wall_force = 0.0;
+            sim.reset_wall_peaks();
             const auto t0 = std::chrono::steady_clock::now();
-            for (long s = 0; s < opt.steps; ++s) {
-                sim.step();
-                const auto& wl = sim.wall_loads();
-                if (!wl.empty()) max_wall_force = std::max(max_wall_force, wl[0].force.norm());
-            }
+            sim.advance(opt.steps);  // as n calls of step(), to the bit
             const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             sim.check_finite();
 
@@ -278,7 +274,7 @@ int cmd_bench(int argc, char** argv)
                 std::cout << "  bonds: " << sci(double(r.bonds) * r.steps / wall_s) << " bond-updates/s ("
                           << r.bonds << " bonds)\n";
             std::cout << "  sanity: t = " << sci(sim.time()) << " s, contacts in touch " << touch0 << " -> "
-                      << sim.contacts_in_touch() << ", max wall force " << sci(max_wall_force)
+                      << sim.contacts_in_touch() << ", max wall force " << sci(sim.wall_peaks().empty() ? 0.0 : sim.wall_peaks()[0].magnitude)
                       << " N (last step " << sci(sim.wall_loads().empty() ? 0.0 : sim.wall_loads()[0].force.norm())
                       << " N), lowest centre z = " << sci(zmin) << " m, translational KE "
                       << sci(sim.energies().kinetic_translational, 5) << " J, intact bonds " << bonds0 << " -> "

@@ -12,6 +12,7 @@
 #include "dem/io/json.hpp"
 #include "dem/io/vtk.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -153,13 +154,16 @@ int cmd_run(int argc, char** argv)
     }
     const auto loop0 = std::chrono::steady_clock::now();
     auto last_print = loop0;
-    for (long k = 1; k <= total; ++k) {
-        sim.step();
-        for (const auto& L : sim.wall_loads())
-            if (L.force.norm() > peak_wall) {
-                peak_wall = L.force.norm();
-                peak_time = sim.time();
-            }
+    // Runs of steps up to the next output (at most 100 steps, for the
+    // progress line), with advance(): the same bits as step by step.
+    sim.reset_wall_peaks();
+    auto next_multiple = [](long s, long every) { return (s / every + 1) * every; };
+    for (long k = 0; k < total;) {
+        const long s0 = sim.step_index();
+        long stop = std::min({s0 + (total - k), s0 + 100, next_multiple(s0, every_csv), next_multiple(s0, every_vtk)});
+        if (every_chk) stop = std::min(stop, next_multiple(s0, every_chk));
+        sim.advance(stop - s0);
+        k += stop - s0;
         const long s = sim.step_index();
         if (s % every_csv == 0) {
             sim.check_finite();
@@ -180,6 +184,11 @@ int cmd_run(int argc, char** argv)
             std::fflush(stdout);
         }
     }
+    for (const WallPeak& P : sim.wall_peaks())
+        if (P.magnitude > peak_wall) {
+            peak_wall = P.magnitude;
+            peak_time = P.time;
+        }
     sim.check_finite();
     series.flush();
     sim.write_checkpoint(dir / "checkpoint.bin");

@@ -109,11 +109,84 @@ int far_from(const Scratch& s, int m, const double* X0, double lim2)
     return far;
 }
 
+// A half-kick of the lanes with on[q] != 0: v += (h/m) F, w += (h/I) T, and
+// their external work (f_ext.v + t_ext.w) h in work[q] (every lane).
+using Col3 = double[3][kBlock];
+inline __attribute__((always_inline)) void half_kick(Col3& V, Col3& W, const Col3& F, const Col3& T, const Col3& FE, const Col3& TE, const double* on,
+               double* work, int m, const double* IM, const double* II, double h)
+{
+#pragma omp simd
+    for (int q = 0; q < m; ++q) {
+        const bool kick = on[q] != 0.0;
+        const double sv = h * IM[q], sw = h * II[q];
+        double v[3], w[3];
+        for (int e = 0; e < 3; ++e) {
+            v[e] = kick ? V[e][q] + sv * F[e][q] : V[e][q];
+            w[e] = kick ? W[e][q] + sw * T[e][q] : W[e][q];
+            V[e][q] = v[e];
+            W[e][q] = w[e];
+        }
+        const double fv = (FE[0][q] * v[0] + FE[1][q] * v[1]) + FE[2][q] * v[2];
+        const double tw = (TE[0][q] * w[0] + TE[1][q] * w[1]) + TE[2][q] * w[2];
+        work[q] = (fv + tw) * h;
+    }
+}
+
+// The second kick's block.
+struct KickScratch {
+    double v[3][kBlock], w[3][kBlock], f[3][kBlock], t[3][kBlock], fe[3][kBlock], te[3][kBlock];
+    double on[kBlock], work[kBlock];
+};
+
 }  // namespace
 
-double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, double dt, double lim2,
-                       int& moved_far)
+void mark_off_plane(const double* x, const double* radius, std::size_t i0, int m, const double* point,
+                    const double* normal, const std::uint8_t* hist, std::size_t stride, std::uint8_t* mark)
 {
+    const double* const X = x + 3 * i0;
+    const double* const R = radius + i0;
+    const double p0 = point[0], p1 = point[1], p2 = point[2], n0 = normal[0], n1 = normal[1], n2 = normal[2];
+#pragma omp simd
+    for (int q = 0; q < m; ++q) {
+        const double s = ((X[3 * q] - p0) * n0 + (X[3 * q + 1] - p1) * n1) + (X[3 * q + 2] - p2) * n2;
+        const bool clear = !(R[q] - s > 0.0) && hist[(i0 + q) * stride] == 0;
+        mark[q] = clear ? mark[q] : 0;
+    }
+}
+
+void second_half_kick(const DriftArrays& a, std::size_t i0, int m, const std::uint8_t* mark, double h,
+                      double* work)
+{
+    KickScratch s;
+    for (int c0 = 0; c0 < m; c0 += kBlock) {
+        const int k = std::min(kBlock, m - c0);
+        const std::size_t b0 = i0 + c0;
+        const std::uint8_t* const fixed = a.fixed + b0;
+        int any = 0;
+        for (int q = 0; q < k; ++q) {
+            const bool on = mark[c0 + q] && !fixed[q];
+            s.on[q] = on ? 1.0 : 0.0;
+            any |= on;
+        }
+        if (!any) continue;
+        load3(s.v, a.v + 3 * b0, k);
+        load3(s.w, a.w + 3 * b0, k);
+        load3(s.f, a.f + 3 * b0, k);
+        load3(s.t, a.t + 3 * b0, k);
+        load3(s.fe, a.f_ext + 3 * b0, k);
+        load3(s.te, a.t_ext + 3 * b0, k);
+        half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.on, s.work, k, a.inv_mass + b0, a.inv_inertia + b0, h);
+        store3(a.v + 3 * b0, s.v, k);
+        store3(a.w + 3 * b0, s.w, k);
+        for (int q = 0; q < k; ++q)
+            if (s.on[q] != 0.0) work[c0 + q] = s.work[q];
+    }
+}
+
+double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, double dt, double lim2,
+                       int& moved_far, double& kick_work)
+{
+    kick_work = 0.0;
     const double h = 0.5 * dt;
     double ext = 0.0;
     Scratch s;
@@ -132,6 +205,11 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
 #pragma omp simd
         for (int q = 0; q < m; ++q)
             for (int e = 0; e < 4; ++e) s.q[e][q] = Q[4 * q + e];
+        if (a.pre_kick) {  // the last step's second half-kick, with the same loads
+            half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.free, s.work, m, a.inv_mass + b0, a.inv_inertia + b0, h);
+            for (int q = 0; q < m; ++q)
+                if (!fixed[q]) kick_work += s.work[q];
+        }
         kick_drift(s, m, a.inv_mass + b0, a.inv_inertia + b0, dt, h);
         // libm for the rare large turns.
         int big = 0;
@@ -148,6 +226,14 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         for (int q = 0; q < m; ++q)
             if (!fixed[q]) ext += s.work[q];
         rotate(s, m, h);
+        if (a.reset) {
+            const double* const M = a.mass + b0;
+#pragma omp simd
+            for (int q = 0; q < m; ++q)
+                for (int e = 0; e < 3; ++e) s.f[e][q] = M[q] * a.g[e] + s.fe[e][q];
+            store3(a.f + 3 * b0, s.f, m);
+            store3(a.t + 3 * b0, s.te, m);
+        }
         store3(a.x + 3 * b0, s.x, m);
         store3(a.v + 3 * b0, s.v, m);
         store3(a.w + 3 * b0, s.w, m);

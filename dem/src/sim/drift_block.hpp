@@ -1,6 +1,6 @@
 #pragma once
-// Private to dem/src: the first half of a velocity-Verlet step over a run of
-// particles (Simulation::step), as a vector pass. Like the contact and bond
+// Private to dem/src: the two halves of a velocity-Verlet step over a run of
+// particles (Simulation::step and compute_forces), as vector passes. Like the contact and bond
 // kernels, this header includes no Eigen and the pass uses plain doubles, so
 // drift_block.cpp alone can be compiled for the build machine's widest
 // vectors (CLAMDEM_NATIVE).
@@ -10,12 +10,22 @@
 //   the external work (f_ext.v + t_ext.w) h,
 //   q <- dq q with dq = (cos(|w| h), sin(|w| h) w/|w|), then
 //   q *= 1.5 - |q|^2/2 (|q| = 1 to first order), when w != 0;
-// a fixed particle only drifts (x += dt v). cos and sin(x)/x come from x^2 =
+// a fixed particle only drifts (x += dt v). With `pre_kick` set, the pass
+// first applies the previous step's second half-kick (below) to every free
+// particle, with the same loads, so that two steps need one pass between
+// their force evaluations; the results are those of the two passes. With `reset` set, the pass then
+// starts the next loads of every particle: F = m g + f_ext, T = t_ext (the
+// loop compute_forces had, saving it a pass over the particles). cos and sin(x)/x come from x^2 =
 // |w|^2 h^2 by their series (exact to double precision for x^2 < 1e-4), and
 // from libm beyond, in a scalar fix-up. Each operation is that of the Eigen
 // expressions the loop had (the vector dot products summed (x + y) + z, the
 // quaternion product and |q|^2 as Eigen's SSE2 code orders them), so the
 // results are the same bits. A test checks this against the Eigen code.
+//
+// The second half-kick, after the loads: v += (h/m) F, w += (h/I) T and the
+// external work (f_ext.v + t_ext.w) h, for the particles that are not fixed
+// and are marked for it (those without a wall contact; the scalar wall loop
+// kicks the others), again as the Eigen expressions order them.
 #include <cstddef>
 #include <cstdint>
 
@@ -28,20 +38,39 @@ struct DriftArrays {
     double* v;
     double* w;
     double* q;
-    const double* f;
-    const double* t;
+    double* f;
+    double* t;
     const double* f_ext;
     const double* t_ext;
     const double* inv_mass;
     const double* inv_inertia;
     const std::uint8_t* fixed;
     const double* x0;  ///< positions at the last list build, or null
+    const double* mass = nullptr;  ///< with reset: the masses
+    double g[3] = {0, 0, 0};        ///< with reset: gravity
+    bool reset = false;             ///< start the next loads (see above)
+    bool pre_kick = false;          ///< apply the last step's second half-kick first
 };
 
 /// The half-kick, drift and rotation of particles [i0, i1). Returns their
 /// external work, summed in particle order; `moved_far` is set to 1 when a
-/// particle has moved more than sqrt(lim2) from x0 (or is not finite).
+/// particle has moved more than sqrt(lim2) from x0 (or is not finite). With
+/// pre_kick, kick_work is the work of that kick, summed in particle order
+/// (else 0).
 double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, double dt, double lim2,
-                       int& moved_far);
+                       int& moved_far, double& kick_work);
+
+/// Clears mark[q] for the particles [i0, i0 + m) that touch the plane
+/// through `point` with unit normal `normal` (radius - (x - point).normal
+/// > 0, as the wall loop computes it) or have a history on it (hist[i *
+/// stride] != 0). m <= 256.
+void mark_off_plane(const double* x, const double* radius, std::size_t i0, int m, const double* point,
+                    const double* normal, const std::uint8_t* hist, std::size_t stride, std::uint8_t* mark);
+
+/// The second half-kick of particles [i0, i0 + m) for which `mark[q]` is
+/// set and that are not fixed; each one's external work goes to work[q]
+/// (the others' entries are left alone). m <= 256.
+void second_half_kick(const DriftArrays& a, std::size_t i0, int m, const std::uint8_t* mark, double h,
+                      double* work);
 
 }  // namespace dem::drift_kernel

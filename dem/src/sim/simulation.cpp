@@ -120,8 +120,10 @@ void Simulation::prepare()
     const std::size_t nblocks = (n + block_ - 1) / block_;
     block_wall_.assign(nblocks * nw, WallLoad{});
     block_work_.assign(nblocks, 0.0);
+    block_kick_work_.assign(nblocks, 0.0);
     block_tally_.assign(nblocks * 5, 0.0);
     wall_loads_.assign(nw, WallLoad{});
+    wall_peaks_.assign(nw, WallPeak{});
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
 }
 
@@ -519,8 +521,11 @@ inline bool shares_vertex(const std::array<int, 3>& a, const std::array<int, 3>&
 
 }  // namespace
 
-void Simulation::compute_forces(bool kick)
+void Simulation::compute_forces(bool kick, bool defer_kick)
 {
+    // With defer_kick, the second half-kick is left to the next step's drift
+    // pass (advance()); the loads are those of a kick now.
+    const bool kick_now = kick && !defer_kick;
     const bool tally = settings.dissipation_tally;
     ParticleStore& p = particles;
     const double dt = settings.time_step;
@@ -542,7 +547,7 @@ void Simulation::compute_forces(bool kick)
 #endif
     update_owners(parts);
     const bool direct = direct_;
-    if (direct) {
+    if (direct && !kick) {  // in a step, the drift pass has started the loads
         // Raw pointers: Eigen's vector stores may alias anything, so the
         // vectors' own pointers would be reloaded after each one.
         Vec3* const f = p.f.data();
@@ -596,6 +601,18 @@ void Simulation::compute_forces(bool kick)
     const double* const PIM = inv_mass_.data();
     const double* const PII = inv_inertia_.data();
     const std::uint8_t* const PFIX = p.fixed.data();
+    const double* const flat_x = flat(p.x);
+    const double* const PR = p.radius.data();
+    drift_kernel::DriftArrays kick_arrays{};
+    kick_arrays.v = flat(p.v);
+    kick_arrays.w = flat(p.omega);
+    kick_arrays.f = flat(p.f);
+    kick_arrays.t = flat(p.torque);
+    kick_arrays.f_ext = flat(p.f_ext);
+    kick_arrays.t_ext = flat(p.t_ext);
+    kick_arrays.inv_mass = inv_mass_.data();
+    kick_arrays.inv_inertia = inv_inertia_.data();
+    kick_arrays.fixed = p.fixed.data();
 
 #pragma omp parallel for schedule(static)
     for (long blk = 0; blk < nblocks; ++blk) {
@@ -604,8 +621,25 @@ void Simulation::compute_forces(bool kick)
         double work = 0.0;
         // Wall contacts: powers (normal, tangential, friction, rolling) and sum E_s.
         double tal[5] = {0, 0, 0, 0, 0};
+        const std::size_t i0 = blk * block_;
         const std::size_t i_end = std::min(n, (blk + 1) * block_);
-        for (std::size_t i = blk * block_; i < i_end; ++i) {
+        // The particles whose loads are all in place (direct) and that touch
+        // no wall (and have no wall history to clear) are kicked by a vector
+        // pass after this loop (drift_block.hpp); the loop does the rest.
+        std::uint8_t vec_kick[block_];
+        double lane_work[block_];
+        const int nb = static_cast<int>(i_end - i0);
+        for (int q = 0; q < nb; ++q) vec_kick[q] = direct;
+        for (const MeshCandidates& mc : mesh_cand_)
+            for (int q = 0; !mc.off.empty() && q < nb; ++q)
+                if (mc.off[i0 + q] != mc.off[i0 + q + 1]) vec_kick[q] = 0;
+        for (std::size_t w = 0; direct && w < npl; ++w) {
+            const Vec3 pt = planes[w].point(t_now);
+            drift_kernel::mark_off_plane(flat_x, PR, i0, nb, pt.data(), planes[w].normal.data(),
+                                         plane_hist_.data() + w, npl, vec_kick);
+        }
+        for (std::size_t i = i0; i < i_end; ++i) {
+            if (vec_kick[i - i0]) continue;
             // Wall-contact tally terms, linear in (v_i, w_i) at the end of the
             // step: normal D_n n.(v_i - u) -> An.v_i - cn; the tangential
             // force F (F_t or F_td) at lever a: F.(v_i + a w_i x n - u) ->
@@ -800,10 +834,10 @@ void Simulation::compute_forces(bool kick)
             }
             PF[i] = f;
             PT[i] = t;
-            if (kick && !PFIX[i]) {
+            if (kick_now && !PFIX[i]) {
                 PV[i] += (h * PIM[i]) * f;
                 PW[i] += (h * PII[i]) * t;
-                work += (PFE[i].dot(PV[i]) + PTE[i].dot(PW[i])) * h;
+                lane_work[i - i0] = (PFE[i].dot(PV[i]) + PTE[i].dot(PW[i])) * h;
             }
             if (wall_touch) {
                 const Vec3& vi = p.v[i];
@@ -816,6 +850,11 @@ void Simulation::compute_forces(bool kick)
                 tal[4] += Es;
             }
         }
+        if (kick_now) {
+            drift_kernel::second_half_kick(kick_arrays, i0, nb, vec_kick, h, lane_work);
+            for (int q = 0; q < nb; ++q)  // the work in particle order
+                if (!PFIX[i0 + q]) work += lane_work[q];
+        }
         block_work_[blk] = work;
         for (int c = 0; c < 5; ++c) block_tally_[blk * 5 + c] = tal[c];
     }
@@ -826,10 +865,15 @@ void Simulation::compute_forces(bool kick)
             s.torque += block_wall_[blk * nw + w].torque;
         }
         wall_loads_[w] = s;
+        const double mag = s.force.norm();
+        if (mag > wall_peaks_[w].magnitude) wall_peaks_[w] = WallPeak{mag, s.force, t_now};
     }
-    if (kick)
+    if (kick_now)
         for (long blk = 0; blk < nblocks; ++blk) work_in_ += block_work_[blk];
-    if (tally) tally_step(kick);
+    if (tally) {
+        if (defer_kick) throw StateError("Simulation: the dissipation tally needs each step's kick (internal error)");
+        tally_step(kick);
+    }
     if (n_broke > 0) record_breaks();
 }
 
@@ -1193,6 +1237,24 @@ void Simulation::record_breaks()
 void Simulation::step()
 {
     if (!initialised_) throw StateError("Simulation::step() called before initialise()");
+    step_once(false, false);
+}
+
+void Simulation::advance(long n)
+{
+    if (!initialised_) throw StateError("Simulation::advance() called before initialise()");
+    // The tally's powers need the velocities at the end of each step.
+    const bool fuse = !settings.dissipation_tally;
+    for (long k = 0; k < n; ++k) step_once(fuse && k > 0, fuse && k + 1 < n);
+}
+
+void Simulation::reset_wall_peaks()
+{
+    wall_peaks_.assign(planes.size() + meshes.size(), WallPeak{});
+}
+
+void Simulation::step_once(bool pre_kick, bool defer_kick)
+{
     ParticleStore& p = particles;
     const double dt = settings.time_step;
     const double h = 0.5 * dt;
@@ -1232,10 +1294,19 @@ void Simulation::step()
     arrays.inv_inertia = inv_inertia_.data();
     arrays.fixed = p.fixed.data();
     arrays.x0 = x0.size() == n && n > 0 ? flat(x0) : nullptr;
+    arrays.mass = p.mass.data();
+    for (int e = 0; e < 3; ++e) arrays.g[e] = settings.gravity[e];
+    arrays.reset = true;
+    arrays.pre_kick = pre_kick;
 #pragma omp parallel for schedule(static) reduction(| : moved_far)
     for (long blk = 0; blk < nblocks; ++blk) {
         const std::size_t i_end = std::min(n, (blk + 1) * block_);
-        block_work_[blk] = drift_kernel::first_half_step(arrays, blk * block_, i_end, dt, lim2, moved_far);
+        block_work_[blk] =
+            drift_kernel::first_half_step(arrays, blk * block_, i_end, dt, lim2, moved_far, block_kick_work_[blk]);
+    }
+    if (pre_kick) {  // the last step's work, added as step() adds it
+        for (long blk = 0; blk < nblocks; ++blk) work_in_ += block_kick_work_[blk];
+        work_in_ += pending_work_;
     }
     for (long blk = 0; blk < nblocks; ++blk) work += block_work_[blk];
     time_ += dt;
@@ -1243,13 +1314,16 @@ void Simulation::step()
     for (auto& m : meshes) m.move_to(time_);
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
     if (moved_far) rebuild_lists();
-    compute_forces(true);
+    compute_forces(true, defer_kick);
     for (std::size_t w = 0; w < planes.size(); ++w) work -= wall_loads_[w].force.dot(planes[w].velocity) * h;
     for (std::size_t m = 0; m < meshes.size(); ++m) {
         const WallLoad& L = wall_loads_[planes.size() + m];
         work -= (L.force.dot(meshes[m].velocity) + L.torque.dot(meshes[m].angular_velocity)) * h;
     }
-    work_in_ += work;
+    if (defer_kick)
+        pending_work_ = work;
+    else
+        work_in_ += work;
 }
 
 void Simulation::check_finite() const

@@ -182,12 +182,10 @@ TEST_CASE("Results are bit-identical for any storage order and thread count", "[
 }
 
 namespace {
-// A bonded block stored in lattice (id) order, thrown at a floor; its state
-// by id, and whether the loads went straight onto the particles.
-std::vector<Vec3> run_lattice(int threads, bool& direct, std::size_t& waiting)
+// A bonded block of 5 x 5 x 40 particles (ids 1-1000) stored in lattice (id)
+// order, over a floor, with rolling resistance; not initialised.
+void bonded_lattice(Simulation& s)
 {
-    omp_set_num_threads(threads);
-    Simulation s;
     test::one_material(s, 2600, 1e8, 0.3, 0.4, 0.5, 0.05);
     s.settings.rolling_law = "constant_directional_torque";
     const double r = 0.5e-3;
@@ -199,13 +197,22 @@ std::vector<Vec3> run_lattice(int threads, bool& direct, std::size_t& waiting)
     s.settings.form_bonds = true;
     s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
     s.settings.time_step = 5e-8;
+}
+
+// The lattice thrown at the floor; its state by id, and whether the loads
+// went straight onto the particles.
+std::vector<Vec3> run_lattice(int threads, bool& direct, std::size_t& waiting)
+{
+    omp_set_num_threads(threads);
+    Simulation s;
+    bonded_lattice(s);
     s.initialise();
     for (auto& v : s.particles.v) v = Vec3(0.3, 0.1, -5.0);
     for (int k = 0; k < 2000; ++k) s.step();
     direct = s.direct_loads();
     waiting = s.waiting_loads();
     omp_set_num_threads(omp_get_num_procs());
-    return test::state_by_id(s, id - 1);
+    return test::state_by_id(s, 1000);
 }
 }  // namespace
 
@@ -229,6 +236,61 @@ TEST_CASE("Loads added straight onto the particles by several threads give the o
     CHECK(a == b);
     CHECK(a == c);
     CHECK(a == d);
+}
+
+TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused", "[sim]")
+{
+    // The lattice hits a floor that moves up, with external loads on some
+    // particles (so the walls and the loads do work); advance() in unequal
+    // runs against step() after step().
+    auto run = [](int threads, bool fused, bool tally) {
+        omp_set_num_threads(threads);
+        Simulation s;
+        bonded_lattice(s);
+        s.planes[0].velocity = Vec3(0.0, 0.0, 0.2);
+        s.settings.dissipation_tally = tally;
+        s.initialise();
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            s.particles.v[i] = Vec3(0.3, 0.1, -5.0);
+            if (i % 7 == 0) {
+                s.particles.f_ext[i] = Vec3(1e-4, -2e-4, 3e-4);
+                s.particles.t_ext[i] = Vec3(2e-9, 1e-9, -3e-9);
+            }
+        }
+        s.reset_wall_peaks();
+        if (fused) {
+            for (long n : {1L, 700L, 2L, 1297L}) s.advance(n);
+        } else {
+            for (int k = 0; k < 2000; ++k) s.step();
+        }
+        omp_set_num_threads(omp_get_num_procs());
+        return s;
+    };
+    auto same = [](const Simulation& a, const Simulation& b) {
+        const ParticleStore &p = a.particles, &q = b.particles;
+        bool eq = a.step_index() == b.step_index() && a.intact_bonds() == b.intact_bonds();
+        for (std::size_t i = 0; i < p.size(); ++i)
+            eq = eq && p.x[i] == q.x[i] && p.v[i] == q.v[i] && p.omega[i] == q.omega[i]
+                 && p.q[i].coeffs() == q.q[i].coeffs() && p.f[i] == q.f[i] && p.torque[i] == q.torque[i];
+        const Energies ea = a.energies(), eb = b.energies();
+        eq = eq && ea.work_in == eb.work_in && ea.dissipated == eb.dissipated;
+        eq = eq && a.wall_loads()[0].force == b.wall_loads()[0].force && a.wall_peaks()[0].force == b.wall_peaks()[0].force
+             && a.wall_peaks()[0].time == b.wall_peaks()[0].time;
+        return eq;
+    };
+    for (int threads : {1, 2}) {
+        INFO(threads << " threads");
+        const Simulation stepped = run(threads, false, false), fused = run(threads, true, false);
+        CHECK(stepped.break_events().size() > 0);   // bonds broke
+        CHECK(stepped.energies().work_in != 0.0);   // the floor and the loads did work
+        CHECK(stepped.wall_peaks()[0].magnitude > 0.0);
+        CHECK(stepped.wall_peaks()[0].time > 0.0);
+        CHECK(same(stepped, fused));
+        // With the tally, advance() kicks every step (the tally needs it).
+        const Simulation tallied = run(threads, true, true);
+        CHECK(same(stepped, tallied));
+        CHECK(tallied.energies().dissipated_tally() > 0.0);
+    }
 }
 
 TEST_CASE("A simulation without particles steps", "[sim]")

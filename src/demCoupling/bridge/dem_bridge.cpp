@@ -313,7 +313,7 @@ void DemBridge::advance(long n, double dt)
         throw std::runtime_error("DEM step " + fmt(dt) + " s exceeds the allowed " + fmt(allowed) + " s (set by "
                                  + time_step_limit() + ")");
     m.sim.settings.time_step = dt;
-    for (long k = 0; k < n; ++k) m.sim.step();
+    m.sim.advance(n);  // n steps, as step() gives them
     try {
         m.sim.check_finite();
     } catch (const std::exception& e) {

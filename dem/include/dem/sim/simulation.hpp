@@ -164,6 +164,17 @@ public:
     void initialise();
     /// Advances one step dt (forming bonds when their time has come).
     void step();
+    /// Advances n steps, with the same results as n calls of step(), to the
+    /// bit. Faster: without the dissipation tally, each step's second
+    /// half-kick is applied in the next step's first pass over the particles
+    /// (one pass fewer per step), so between the n steps the velocities are
+    /// those of the half-step. Use it where nothing looks at the particles
+    /// between the steps; wall_peaks() sees every step.
+    void advance(long n);
+    /// The largest |F| of each wall's load, and when, since the last
+    /// reset_wall_peaks() (or initialise()).
+    const std::vector<WallPeak>& wall_peaks() const { return wall_peaks_; }
+    void reset_wall_peaks();
     /// Creates bonds between all pairs within their contact radii whose
     /// materials have a bond type and that belong to the same body
     /// (particles.body); returns how many. Re-checks the time step.
@@ -204,9 +215,14 @@ public:
     void check_finite() const;
 
 private:
-    /// Evaluates all forces at the current state. With `kick`, the gather
-    /// loop also applies the second half-kick of velocity Verlet.
-    void compute_forces(bool kick);
+    /// Evaluates all forces at the current state. With `kick` (called from
+    /// step(), after the drift pass, which has set F = m g + f_ext and
+    /// T = t_ext), the wall loop and a vector pass also apply the second
+    /// half-kick of velocity Verlet.
+    void compute_forces(bool kick, bool defer_kick = false);
+    /// One step; `pre_kick`: the last step's second half-kick is pending
+    /// (defer_kick), `defer_kick`: leave this step's pending.
+    void step_once(bool pre_kick, bool defer_kick);
     void pair_forces(bool direct, int parts);  // the pair contacts of compute_forces
     void update_owners(int parts);  // pair_owner_, bond_owner_ and direct_ for `parts` parts
     /// Advances the dissipation tally by this evaluation (after the kick).
@@ -271,6 +287,9 @@ private:
     static constexpr std::size_t block_ = 256;
     std::vector<WallLoad> block_wall_;  // blocks x walls
     std::vector<double> block_work_;    // external work per block
+    std::vector<double> block_kick_work_;  // the deferred second kick's, per block
+    double pending_work_ = 0;           // a step's work whose kick is deferred
+    std::vector<WallPeak> wall_peaks_;
     std::vector<WallLoad> wall_loads_;
     std::vector<BreakEvent> events_;
     double work_in_ = 0;

@@ -73,4 +73,11 @@ struct WallLoad {
     Vec3 torque{0, 0, 0};
 };
 
+/// The largest load on a wall over a run: |F| (N), the load then and the time (s).
+struct WallPeak {
+    double magnitude = 0.0;
+    Vec3 force{0, 0, 0};
+    double time = 0.0;
+};
+
 }  // namespace dem
