@@ -186,7 +186,7 @@ void second_half_kick(const DriftArrays& a, std::size_t i0, int m, const std::ui
 double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, double dt, double lim2,
                        int& moved_far, double& kick_work)
 {
-    kick_work = 0.0;
+    double kwork = 0.0;  // a local: through the reference it would be stored on every add
     const double h = 0.5 * dt;
     double ext = 0.0;
     Scratch s;
@@ -208,7 +208,7 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         if (a.pre_kick) {  // the last step's second half-kick, with the same loads
             half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.free, s.work, m, a.inv_mass + b0, a.inv_inertia + b0, h);
             for (int q = 0; q < m; ++q)
-                if (!fixed[q]) kick_work += s.work[q];
+                if (!fixed[q]) kwork += s.work[q];
         }
         kick_drift(s, m, a.inv_mass + b0, a.inv_inertia + b0, dt, h);
         // libm for the rare large turns.
@@ -243,6 +243,7 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
             for (int e = 0; e < 4; ++e) Qo[4 * q + e] = s.q[e][q];
         if (a.x0) moved_far |= far_from(s, m, a.x0 + 3 * b0, lim2);
     }
+    kick_work = kwork;
     return ext;
 }
 
