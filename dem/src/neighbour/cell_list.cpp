@@ -45,11 +45,8 @@ void CellList::find_pairs(const std::vector<Vec3>& x, const std::vector<double>&
     }
     for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
     cell_items_.resize(n);
-    {
-        std::vector<Index>& fill = cell_of_;  // reuse: counting sort
-        std::vector<Index> next(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) cell_items_[next[fill[i]]++] = static_cast<Index>(i);
-    }
+    cell_next_.assign(cell_start_.begin(), cell_start_.end() - 1);  // counting sort
+    for (std::size_t i = 0; i < n; ++i) cell_items_[cell_next_[cell_of_[i]]++] = static_cast<Index>(i);
 
     const int nt = omp_get_max_threads();
     if (static_cast<int>(per_thread_.size()) < nt) per_thread_.resize(nt);
@@ -82,6 +79,26 @@ void CellList::find_pairs(const std::vector<Vec3>& x, const std::vector<double>&
                 }
             }
         }
+    }
+    // Ids increasing with the storage index (the usual case): the threads'
+    // lists, each over a run of i in order (static schedule), come out in
+    // id_i order, so only each i's few pairs need sorting, by id_j.
+    bool ids_in_order = true;
+    for (std::size_t i = 1; i < n && ids_in_order; ++i) ids_in_order = id[i] > id[i - 1];
+    if (ids_in_order) {
+        for (int t = 0; t < nt; ++t) out.insert(out.end(), per_thread_[t].begin(), per_thread_[t].end());
+        for (std::size_t k0 = 0; k0 < out.size();) {
+            std::size_t k1 = k0 + 1;
+            while (k1 < out.size() && out[k1].i == out[k0].i) ++k1;
+            for (std::size_t k = k0 + 1; k < k1; ++k) {  // insertion sort of the run by id_j
+                const Pair p = out[k];
+                std::size_t q = k;
+                for (; q > k0 && id[out[q - 1].j] > id[p.j]; --q) out[q] = out[q - 1];
+                out[q] = p;
+            }
+            k0 = k1;
+        }
+        return;
     }
     keyed_.clear();
     for (int t = 0; t < nt; ++t)

@@ -31,7 +31,7 @@ private:
     Vec3 origin_{0, 0, 0};
     double h_ = 1;
     long nx_ = 0, ny_ = 0, nz_ = 0;
-    std::vector<Index> cell_start_, cell_items_, cell_of_;
+    std::vector<Index> cell_start_, cell_items_, cell_of_, cell_next_;
     std::vector<std::vector<Pair>> per_thread_;
     struct Keyed { Id a, b; Pair p; };
     std::vector<Keyed> keyed_;
