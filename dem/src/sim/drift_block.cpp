@@ -37,6 +37,15 @@ void load3(double (*to)[kBlock], const double* from, int m)
     }
 }
 
+// Without external loads (null arrays), the scratch holds +0.0 for them:
+// the same arithmetic as on loaded zeros, without the reads.
+void zero_unless(double (*to)[kBlock], const double* from)
+{
+    if (from) return;
+    for (int e = 0; e < 3; ++e)
+        for (int q = 0; q < kBlock; ++q) to[e][q] = 0.0;
+}
+
 void store3(double* to, const double (*from)[kBlock], int m)
 {
 #pragma omp simd
@@ -158,6 +167,8 @@ void second_half_kick(const DriftArrays& a, std::size_t i0, int m, const std::ui
                       double* work)
 {
     KickScratch s;
+    zero_unless(s.fe, a.f_ext);
+    zero_unless(s.te, a.t_ext);
     for (int c0 = 0; c0 < m; c0 += kBlock) {
         const int k = std::min(kBlock, m - c0);
         const std::size_t b0 = i0 + c0;
@@ -173,8 +184,8 @@ void second_half_kick(const DriftArrays& a, std::size_t i0, int m, const std::ui
         load3(s.w, a.w + 3 * b0, k);
         load3(s.f, a.f + 3 * b0, k);
         load3(s.t, a.t + 3 * b0, k);
-        load3(s.fe, a.f_ext + 3 * b0, k);
-        load3(s.te, a.t_ext + 3 * b0, k);
+        if (a.f_ext) load3(s.fe, a.f_ext + 3 * b0, k);
+        if (a.t_ext) load3(s.te, a.t_ext + 3 * b0, k);
         half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.on, s.work, k, a.inv_mass + b0, a.inv_inertia + b0, h);
         store3(a.v + 3 * b0, s.v, k);
         store3(a.w + 3 * b0, s.w, k);
@@ -190,6 +201,8 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
     const double h = 0.5 * dt;
     double ext = 0.0;
     Scratch s;
+    zero_unless(s.fe, a.f_ext);
+    zero_unless(s.te, a.t_ext);
     for (std::size_t b0 = i0; b0 < i1; b0 += kBlock) {
         const int m = static_cast<int>(std::min<std::size_t>(kBlock, i1 - b0));
         const std::uint8_t* const fixed = a.fixed + b0;
@@ -199,8 +212,8 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         load3(s.w, a.w + 3 * b0, m);
         load3(s.f, a.f + 3 * b0, m);
         load3(s.t, a.t + 3 * b0, m);
-        load3(s.fe, a.f_ext + 3 * b0, m);
-        load3(s.te, a.t_ext + 3 * b0, m);
+        if (a.f_ext) load3(s.fe, a.f_ext + 3 * b0, m);
+        if (a.t_ext) load3(s.te, a.t_ext + 3 * b0, m);
         const double* const Q = a.q + 4 * b0;
 #pragma omp simd
         for (int q = 0; q < m; ++q)

@@ -40,8 +40,8 @@ struct DriftArrays {
     double* q;
     double* f;
     double* t;
-    const double* f_ext;
-    const double* t_ext;
+    const double* f_ext;  ///< or null: all +0.0
+    const double* t_ext;  ///< or null: all +0.0
     const double* inv_mass;
     const double* inv_inertia;
     const std::uint8_t* fixed;

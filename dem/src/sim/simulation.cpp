@@ -26,6 +26,9 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// +0.0, bit for bit (-0.0 would give other bits in F = m g + f_ext).
+inline bool positive_zero(double v) { return v == 0.0 && !std::signbit(v); }
+
 std::string fmt(double v)
 {
     std::ostringstream s;
@@ -608,8 +611,8 @@ void Simulation::compute_forces(bool kick, bool defer_kick)
     kick_arrays.w = flat(p.omega);
     kick_arrays.f = flat(p.f);
     kick_arrays.t = flat(p.torque);
-    kick_arrays.f_ext = flat(p.f_ext);
-    kick_arrays.t_ext = flat(p.t_ext);
+    kick_arrays.f_ext = no_ext_loads_ ? nullptr : flat(p.f_ext);  // null: all +0.0 (advance())
+    kick_arrays.t_ext = no_ext_loads_ ? nullptr : flat(p.t_ext);
     kick_arrays.inv_mass = inv_mass_.data();
     kick_arrays.inv_inertia = inv_inertia_.data();
     kick_arrays.fixed = p.fixed.data();
@@ -1245,7 +1248,21 @@ void Simulation::advance(long n)
     if (!initialised_) throw StateError("Simulation::advance() called before initialise()");
     // The tally's powers need the velocities at the end of each step.
     const bool fuse = !settings.dissipation_tally;
-    for (long k = 0; k < n; ++k) step_once(fuse && k > 0, fuse && k + 1 < n);
+    // External loads that are all +0.0 (no fluid, no API loads) need not be
+    // read on each step: they cannot change during the call.
+    const double* const fe = flat(particles.f_ext);
+    const double* const te = flat(particles.t_ext);
+    const std::size_t n3 = 3 * particles.size();
+    bool zero = particles.f_ext.size() == particles.size() && particles.t_ext.size() == particles.size();
+    for (std::size_t k = 0; zero && k < n3; ++k) zero = positive_zero(fe[k]) && positive_zero(te[k]);
+    no_ext_loads_ = n > 1 && zero;
+    try {
+        for (long k = 0; k < n; ++k) step_once(fuse && k > 0, fuse && k + 1 < n);
+    } catch (...) {
+        no_ext_loads_ = false;
+        throw;
+    }
+    no_ext_loads_ = false;
 }
 
 void Simulation::reset_wall_peaks()
@@ -1288,8 +1305,8 @@ void Simulation::step_once(bool pre_kick, bool defer_kick)
     arrays.q = reinterpret_cast<double*>(p.q.data());
     arrays.f = flat(p.f);
     arrays.t = flat(p.torque);
-    arrays.f_ext = flat(p.f_ext);
-    arrays.t_ext = flat(p.t_ext);
+    arrays.f_ext = no_ext_loads_ ? nullptr : flat(p.f_ext);
+    arrays.t_ext = no_ext_loads_ ? nullptr : flat(p.t_ext);
     arrays.inv_mass = inv_mass_.data();
     arrays.inv_inertia = inv_inertia_.data();
     arrays.fixed = p.fixed.data();

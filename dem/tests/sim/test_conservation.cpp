@@ -243,7 +243,7 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
     // The lattice hits a floor that moves up, with external loads on some
     // particles (so the walls and the loads do work); advance() in unequal
     // runs against step() after step().
-    auto run = [](int threads, bool fused, bool tally) {
+    auto run = [](int threads, bool fused, bool tally, bool ext = true) {
         omp_set_num_threads(threads);
         Simulation s;
         bonded_lattice(s);
@@ -252,7 +252,7 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
         s.initialise();
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
             s.particles.v[i] = Vec3(0.3, 0.1, -5.0);
-            if (i % 7 == 0) {
+            if (ext && i % 7 == 0) {
                 s.particles.f_ext[i] = Vec3(1e-4, -2e-4, 3e-4);
                 s.particles.t_ext[i] = Vec3(2e-9, 1e-9, -3e-9);
             }
@@ -290,6 +290,10 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
         const Simulation tallied = run(threads, true, true);
         CHECK(same(stepped, tallied));
         CHECK(tallied.energies().dissipated_tally() > 0.0);
+        // Without external loads, advance() does not read them (all +0.0).
+        const Simulation bare = run(threads, false, false, false), bare_fused = run(threads, true, false, false);
+        CHECK(same(bare, bare_fused));
+        CHECK_FALSE(same(bare, stepped));  // the loads did change the result
     }
 }
 

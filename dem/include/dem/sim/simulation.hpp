@@ -168,8 +168,9 @@ public:
     /// bit. Faster: without the dissipation tally, each step's second
     /// half-kick is applied in the next step's first pass over the particles
     /// (one pass fewer per step), so between the n steps the velocities are
-    /// those of the half-step. Use it where nothing looks at the particles
-    /// between the steps; wall_peaks() sees every step.
+    /// those of the half-step, and the external loads (f_ext, t_ext) are
+    /// read as they are at the call. Use it where nothing looks at the
+    /// particles between the steps; wall_peaks() sees every step.
     void advance(long n);
     /// The largest |F| of each wall's load, and when, since the last
     /// reset_wall_peaks() (or initialise()).
@@ -289,6 +290,7 @@ private:
     std::vector<double> block_work_;    // external work per block
     std::vector<double> block_kick_work_;  // the deferred second kick's, per block
     double pending_work_ = 0;           // a step's work whose kick is deferred
+    bool no_ext_loads_ = false;         // in advance(): f_ext and t_ext are all +0.0
     std::vector<WallPeak> wall_peaks_;
     std::vector<WallLoad> wall_loads_;
     std::vector<BreakEvent> events_;
