@@ -217,6 +217,7 @@ void Simulation::index_bonds()
         bgather_[next[bonds.b[k]]++] = static_cast<int>(2 * k + 1);
         bgather_[next[bonds.a[k]]++] = static_cast<int>(2 * k);
     }
+    indexed_bonds_ = bonds.size();
 }
 
 TimeStepReport Simulation::time_step_report() const
@@ -534,6 +535,9 @@ void Simulation::compute_forces(bool kick, bool defer_kick)
     const double dt = settings.time_step;
     const RollingLaw* roll = rolling_.get();
     const Vec3 g = settings.gravity;
+    // Bonds added through the API (BondStore::add) since the last index:
+    // into id order, with their gather lists and strength factors.
+    if (bonds.size() != indexed_bonds_) index_bonds();
     // The pair and bond loads go straight onto the particles (direct), in
     // pair order and then bond order, each particle's terms in that order:
     // the pairs and bonds are split into one part per thread, and a term for

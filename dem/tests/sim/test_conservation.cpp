@@ -138,7 +138,8 @@ TEST_CASE("Velocity Verlet is time-reversible", "[sim]")
 
 namespace {
 // Runs a damped, frictional, bonded-and-contact system and returns its state by id.
-std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool* direct = nullptr)
+std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool* direct = nullptr,
+                            bool api_bonds = false)
 {
     omp_set_num_threads(threads);
     Simulation s;
@@ -151,7 +152,16 @@ std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool*
     if (reversed_storage) std::reverse(pts.begin(), pts.end());
     for (auto& [id, x] : pts) s.particles.add(id, 0, x, 0.6e-3, 0.8e-3);
     s.bond_types.push_back(test::bond_type(1e11, 5e10, 2e5, 2e5));
-    s.settings.form_bonds = true;
+    s.settings.form_bonds = !api_bonds;
+    if (api_bonds) {  // the bonds create_bonds() would make, added through the API in reverse order
+        const ParticleStore& p = s.particles;
+        for (std::size_t i = p.size(); i-- > 0;)
+            for (std::size_t j = p.size(); j-- > 0;) {
+                const double c = p.contact_radius[i] + p.contact_radius[j];
+                if (p.id[i] < p.id[j] && (p.x[j] - p.x[i]).squaredNorm() < c * c)
+                    s.bonds.add(i, j, 0, std::min(p.radius[i], p.radius[j]), p.x[i], p.x[j]);
+            }
+    }
     s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
     s.settings.time_step = 5e-8;
     s.initialise();
@@ -162,6 +172,21 @@ std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool*
     return test::state_by_id(s, 200);
 }
 }  // namespace
+
+TEST_CASE("Bonds added through the API are indexed like those of create_bonds()", "[sim]")
+{
+    // Both load paths: one thread (direct) and two threads on the reversed
+    // storage (the gather, which needs the bond index).
+    const auto made = run_mixed(1, false, 3000);
+    bool direct = true;
+    const auto api_1 = run_mixed(1, false, 3000, nullptr, true);
+    const auto api_2 = run_mixed(2, true, 3000, &direct, true);
+    CHECK_FALSE(direct);
+    CHECK(made[0].x() > 0);  // bonds survive
+    CHECK(made[0].y() > 0);  // and some broke
+    CHECK(made == api_1);
+    CHECK(made == api_2);
+}
 
 TEST_CASE("Results are bit-identical for any storage order and thread count", "[sim]")
 {

@@ -149,6 +149,9 @@ public:
     MaterialTable materials;
     ParticleStore particles;
     std::vector<BondType> bond_types;
+    /// Bonds from create_bonds(), a checkpoint, or BondStore::add; the
+    /// store is kept in (id_a, id_b) order, so bonds added through the API
+    /// are sorted into place (and indexed) at the next force evaluation.
     BondStore bonds;
     std::vector<PlaneWall> planes;
     std::vector<MeshWall> meshes;
@@ -291,6 +294,7 @@ private:
     std::vector<double> block_kick_work_;  // the deferred second kick's, per block
     double pending_work_ = 0;           // a step's work whose kick is deferred
     bool no_ext_loads_ = false;         // in advance(): f_ext and t_ext are all +0.0
+    std::size_t indexed_bonds_ = 0;     // bonds.size() at the last index_bonds()
     std::vector<WallPeak> wall_peaks_;
     std::vector<WallLoad> wall_loads_;
     std::vector<BreakEvent> events_;
