@@ -147,6 +147,19 @@ struct KickScratch {
     double on[kBlock], work[kBlock];
 };
 
+// v, w, the loads and (unless null) the external loads of particles
+// [b0, b0 + m) into a scratch (Scratch or KickScratch).
+template <class S>
+void load_kick_inputs(S& s, const DriftArrays& a, std::size_t b0, int m)
+{
+    load3(s.v, a.v + 3 * b0, m);
+    load3(s.w, a.w + 3 * b0, m);
+    load3(s.f, a.f + 3 * b0, m);
+    load3(s.t, a.t + 3 * b0, m);
+    if (a.f_ext) load3(s.fe, a.f_ext + 3 * b0, m);
+    if (a.t_ext) load3(s.te, a.t_ext + 3 * b0, m);
+}
+
 }  // namespace
 
 void mark_off_plane(const double* x, const double* radius, std::size_t i0, int m, const double* point,
@@ -180,12 +193,7 @@ void second_half_kick(const DriftArrays& a, std::size_t i0, int m, const std::ui
             any |= on;
         }
         if (!any) continue;
-        load3(s.v, a.v + 3 * b0, k);
-        load3(s.w, a.w + 3 * b0, k);
-        load3(s.f, a.f + 3 * b0, k);
-        load3(s.t, a.t + 3 * b0, k);
-        if (a.f_ext) load3(s.fe, a.f_ext + 3 * b0, k);
-        if (a.t_ext) load3(s.te, a.t_ext + 3 * b0, k);
+        load_kick_inputs(s, a, b0, k);
         half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.on, s.work, k, a.inv_mass + b0, a.inv_inertia + b0, h);
         store3(a.v + 3 * b0, s.v, k);
         store3(a.w + 3 * b0, s.w, k);
@@ -208,12 +216,7 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         const std::uint8_t* const fixed = a.fixed + b0;
         for (int q = 0; q < m; ++q) s.free[q] = fixed[q] ? 0.0 : 1.0;
         load3(s.x, a.x + 3 * b0, m);
-        load3(s.v, a.v + 3 * b0, m);
-        load3(s.w, a.w + 3 * b0, m);
-        load3(s.f, a.f + 3 * b0, m);
-        load3(s.t, a.t + 3 * b0, m);
-        if (a.f_ext) load3(s.fe, a.f_ext + 3 * b0, m);
-        if (a.t_ext) load3(s.te, a.t_ext + 3 * b0, m);
+        load_kick_inputs(s, a, b0, m);
         const double* const Q = a.q + 4 * b0;
 #pragma omp simd
         for (int q = 0; q < m; ++q)

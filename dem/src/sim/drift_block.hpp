@@ -1,31 +1,33 @@
 #pragma once
-// Private to dem/src: the two halves of a velocity-Verlet step over a run of
-// particles (Simulation::step and compute_forces), as vector passes. Like the contact and bond
-// kernels, this header includes no Eigen and the pass uses plain doubles, so
-// drift_block.cpp alone can be compiled for the build machine's widest
-// vectors (CLAMDEM_NATIVE).
+// Private to dem/src: the two halves of a velocity-Verlet step over a run
+// of particles (Simulation::step_once and compute_forces), as vector passes.
+// Like the contact and bond kernels, this header includes no Eigen and the
+// passes use plain doubles, so drift_block.cpp alone can be compiled for the
+// build machine's widest vectors (CLAMDEM_NATIVE).
 //
-// For each particle that is not fixed, with h = dt/2:
+// First half, for each particle that is not fixed, with h = dt/2:
 //   v += (h/m) F,  w += (h/I) T,  x += dt v,
 //   the external work (f_ext.v + t_ext.w) h,
 //   q <- dq q with dq = (cos(|w| h), sin(|w| h) w/|w|), then
 //   q *= 1.5 - |q|^2/2 (|q| = 1 to first order), when w != 0;
-// a fixed particle only drifts (x += dt v). With `pre_kick` set, the pass
-// first applies the previous step's second half-kick (below) to every free
-// particle, with the same loads, so that two steps need one pass between
-// their force evaluations; the results are those of the two passes. With `reset` set, the pass then
-// starts the next loads of every particle: F = m g + f_ext, T = t_ext (the
-// loop compute_forces had, saving it a pass over the particles). cos and sin(x)/x come from x^2 =
-// |w|^2 h^2 by their series (exact to double precision for x^2 < 1e-4), and
-// from libm beyond, in a scalar fix-up. Each operation is that of the Eigen
-// expressions the loop had (the vector dot products summed (x + y) + z, the
-// quaternion product and |q|^2 as Eigen's SSE2 code orders them), so the
-// results are the same bits. A test checks this against the Eigen code.
+// a fixed particle only drifts (x += dt v). cos and sin(x)/x come from
+// x^2 = |w|^2 h^2 by their series (exact to double precision for x^2 <
+// 1e-4), and from libm beyond, in a scalar fix-up.
+// - `pre_kick`: the pass first applies the previous step's second
+//   half-kick (below) to every free particle, with the same loads, so that
+//   two steps need one pass between their force evaluations (advance()).
+// - `reset`: the pass then starts the next loads of every particle,
+//   F = m g + f_ext, T = t_ext (saving compute_forces a pass).
 //
-// The second half-kick, after the loads: v += (h/m) F, w += (h/I) T and the
-// external work (f_ext.v + t_ext.w) h, for the particles that are not fixed
-// and are marked for it (those without a wall contact; the scalar wall loop
-// kicks the others), again as the Eigen expressions order them.
+// Second half, after the loads: v += (h/m) F, w += (h/I) T and the external
+// work (f_ext.v + t_ext.w) h, for the particles that are not fixed and are
+// marked for it (those without a wall contact; the scalar wall loop kicks
+// the others).
+//
+// Each operation is that of the Eigen expressions the loops had (the vector
+// dot products summed (x + y) + z, the quaternion product and |q|^2 as
+// Eigen's SSE2 code orders them), so the results are the same bits; the
+// tests check this against the Eigen code.
 #include <cstddef>
 #include <cstdint>
 
