@@ -50,10 +50,10 @@ void CellList::find_pairs(const std::vector<Vec3>& x, const std::vector<double>&
 
     const int nt = omp_get_max_threads();
     if (static_cast<int>(per_thread_.size()) < nt) per_thread_.resize(nt);
+    for (int t = 0; t < nt; ++t) per_thread_[t].clear();  // a smaller team leaves some unused
 #pragma omp parallel
     {
         std::vector<Pair>& mine = per_thread_[omp_get_thread_num()];
-        mine.clear();
 #pragma omp for schedule(static)
         for (long i = 0; i < static_cast<long>(n); ++i) {
             const Index c = cell_of_[i];

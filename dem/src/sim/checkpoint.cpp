@@ -302,6 +302,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
         }
     }
     for (auto& mesh : meshes) mesh.move_to(time_);
+    reset_wall_peaks();  // not stored: the peaks start again at the restart
 }
 
 }  // namespace dem

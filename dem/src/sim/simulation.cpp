@@ -127,6 +127,7 @@ void Simulation::prepare()
     block_tally_.assign(nblocks * 5, 0.0);
     wall_loads_.assign(nw, WallLoad{});
     wall_peaks_.assign(nw, WallPeak{});
+    if (bonds.size() != indexed_bonds_) index_bonds();  // bonds added through the API
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
 }
 
@@ -171,22 +172,28 @@ void Simulation::index_bonds()
     // Keep bonds in global-id order (a, b) so gathers are order-independent.
     std::vector<std::size_t> order(bonds.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    auto lo = [&](std::size_t k) { return std::min(particles.id[bonds.a[k]], particles.id[bonds.b[k]]); };
+    auto hi = [&](std::size_t k) { return std::max(particles.id[bonds.a[k]], particles.id[bonds.b[k]]); };
     std::sort(order.begin(), order.end(), [&](std::size_t u, std::size_t v) {
-        const Id au = particles.id[bonds.a[u]], av = particles.id[bonds.a[v]];
-        return au != av ? au < av : particles.id[bonds.b[u]] < particles.id[bonds.b[v]];
+        return lo(u) != lo(v) ? lo(u) < lo(v) : hi(u) < hi(v);
     });
+    // A bond added through the API with the higher id first is turned round:
+    // the loads on b become those on a (F_s, M_b and the normal change sign;
+    // F_n and the twist M_t n do not).
     BondStore sorted;
     for (std::size_t k : order) {
-        sorted.add(bonds.a[k], bonds.b[k], bonds.type[k], bonds.radius[k], particles.x[bonds.a[k]],
-                   particles.x[bonds.b[k]]);
+        const bool turn = particles.id[bonds.a[k]] > particles.id[bonds.b[k]];
+        const Index ia = turn ? bonds.b[k] : bonds.a[k], ib = turn ? bonds.a[k] : bonds.b[k];
+        const double sign = turn ? -1.0 : 1.0;
+        sorted.add(ia, ib, bonds.type[k], bonds.radius[k], particles.x[ia], particles.x[ib]);
         const std::size_t s = sorted.size() - 1;
         sorted.length0[s] = bonds.length0[k];
         sorted.broken[s] = bonds.broken[k];
         sorted.Fn[s] = bonds.Fn[k];
-        sorted.Fs.set(s, bonds.Fs.get(k));
+        sorted.Fs.set(s, sign * bonds.Fs.get(k));
         sorted.Mt[s] = bonds.Mt[k];
-        sorted.Mb.set(s, bonds.Mb.get(k));
-        sorted.n_prev.set(s, bonds.n_prev.get(k));
+        sorted.Mb.set(s, sign * bonds.Mb.get(k));
+        sorted.n_prev.set(s, sign * bonds.n_prev.get(k));
         sorted.utilisation[s] = bonds.utilisation[k];
     }
     bonds = std::move(sorted);
@@ -536,8 +543,12 @@ void Simulation::compute_forces(bool kick, bool defer_kick)
     const RollingLaw* roll = rolling_.get();
     const Vec3 g = settings.gravity;
     // Bonds added through the API (BondStore::add) since the last index:
-    // into id order, with their gather lists and strength factors.
-    if (bonds.size() != indexed_bonds_) index_bonds();
+    // into id order, with their gather lists and strength factors, and the
+    // time step checked again (as create_bonds() does).
+    if (bonds.size() != indexed_bonds_) {
+        index_bonds();
+        if (initialised_) check_time_step();
+    }
     // The pair and bond loads go straight onto the particles (direct), in
     // pair order and then bond order, each particle's terms in that order:
     // the pairs and bonds are split into one part per thread, and a term for

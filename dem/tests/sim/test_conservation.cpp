@@ -2,6 +2,7 @@
 // (storage order and thread count), checkpoint/restart, input guards.
 #include "../support.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -139,7 +140,7 @@ TEST_CASE("Velocity Verlet is time-reversible", "[sim]")
 namespace {
 // Runs a damped, frictional, bonded-and-contact system and returns its state by id.
 std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool* direct = nullptr,
-                            bool api_bonds = false)
+                            bool api_bonds = false, bool fused = false)
 {
     omp_set_num_threads(threads);
     Simulation s;
@@ -153,20 +154,27 @@ std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool*
     for (auto& [id, x] : pts) s.particles.add(id, 0, x, 0.6e-3, 0.8e-3);
     s.bond_types.push_back(test::bond_type(1e11, 5e10, 2e5, 2e5));
     s.settings.form_bonds = !api_bonds;
-    if (api_bonds) {  // the bonds create_bonds() would make, added through the API in reverse order
+    if (api_bonds) {  // the bonds create_bonds() would make, added through the API in reverse
+        // order, every other one with the higher id first
         const ParticleStore& p = s.particles;
         for (std::size_t i = p.size(); i-- > 0;)
             for (std::size_t j = p.size(); j-- > 0;) {
                 const double c = p.contact_radius[i] + p.contact_radius[j];
-                if (p.id[i] < p.id[j] && (p.x[j] - p.x[i]).squaredNorm() < c * c)
-                    s.bonds.add(i, j, 0, std::min(p.radius[i], p.radius[j]), p.x[i], p.x[j]);
+                if (!(p.id[i] < p.id[j] && (p.x[j] - p.x[i]).squaredNorm() < c * c)) continue;
+                const bool turned = (i + j) % 2 == 1;
+                const std::size_t a = turned ? j : i, b = turned ? i : j;
+                s.bonds.add(a, b, 0, std::min(p.radius[i], p.radius[j]), p.x[a], p.x[b]);
             }
     }
     s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
     s.settings.time_step = 5e-8;
     s.initialise();
     for (auto& v : s.particles.v) v = Vec3(0, 0, -1.5);
-    for (int k = 0; k < steps; ++k) s.step();
+    if (fused) {  // advance() in unequal runs
+        for (int done = 0, n = 1; done < steps; done += n, n = 3 * n + 1) s.advance(std::min(n, steps - done));
+    } else {
+        for (int k = 0; k < steps; ++k) s.step();
+    }
     if (direct) *direct = s.direct_loads();
     omp_set_num_threads(omp_get_num_procs());
     return test::state_by_id(s, 200);
@@ -273,6 +281,18 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
         Simulation s;
         bonded_lattice(s);
         s.planes[0].velocity = Vec3(0.0, 0.0, 0.2);
+        // A side wall as a mesh that the block presses on (x = 4.49 mm, the
+        // block's surface at 4.498 mm), and a few fixed particles.
+        MeshWall side;
+        side.name = "side";
+        side.material = 1;
+        const double xw = 4.49e-3;
+        side.vertices0 = {Vec3(xw, -2e-3, 0), Vec3(xw, 4e-3, 0), Vec3(xw, 4e-3, 25e-3), Vec3(xw, -2e-3, 25e-3)};
+        side.triangles = {{0, 1, 2}, {0, 2, 3}};
+        side.centre0 = Vec3(xw, 1e-3, 12.5e-3);
+        side.vertices = side.vertices0;
+        s.meshes.push_back(side);
+        for (std::size_t i = 0; i < s.particles.size(); i += 97) s.particles.fixed[i] = 1;
         s.settings.dissipation_tally = tally;
         s.initialise();
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -299,8 +319,10 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
                  && p.q[i].coeffs() == q.q[i].coeffs() && p.f[i] == q.f[i] && p.torque[i] == q.torque[i];
         const Energies ea = a.energies(), eb = b.energies();
         eq = eq && ea.work_in == eb.work_in && ea.dissipated == eb.dissipated;
-        eq = eq && a.wall_loads()[0].force == b.wall_loads()[0].force && a.wall_peaks()[0].force == b.wall_peaks()[0].force
-             && a.wall_peaks()[0].time == b.wall_peaks()[0].time;
+        for (std::size_t w = 0; w < a.wall_loads().size(); ++w)
+            eq = eq && a.wall_loads()[w].force == b.wall_loads()[w].force
+                 && a.wall_loads()[w].torque == b.wall_loads()[w].torque
+                 && a.wall_peaks()[w].force == b.wall_peaks()[w].force && a.wall_peaks()[w].time == b.wall_peaks()[w].time;
         return eq;
     };
     for (int threads : {1, 2}) {
@@ -310,6 +332,7 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
         CHECK(stepped.energies().work_in != 0.0);   // the floor and the loads did work
         CHECK(stepped.wall_peaks()[0].magnitude > 0.0);
         CHECK(stepped.wall_peaks()[0].time > 0.0);
+        CHECK(stepped.wall_peaks()[1].magnitude > 0.0);  // the mesh was touched
         CHECK(same(stepped, fused));
         // With the tally, advance() kicks every step (the tally needs it).
         const Simulation tallied = run(threads, true, true);
@@ -320,6 +343,12 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
         CHECK(same(bare, bare_fused));
         CHECK_FALSE(same(bare, stepped));  // the loads did change the result
     }
+    // The gather path (two threads, reversed storage), with breaking bonds.
+    bool direct = true;
+    const auto gathered = run_mixed(2, true, 3000, &direct), gathered_fused = run_mixed(2, true, 3000, nullptr, false, true);
+    CHECK_FALSE(direct);
+    CHECK(gathered[0].y() > 0);  // bonds broke
+    CHECK(gathered == gathered_fused);
 }
 
 TEST_CASE("A simulation without particles steps", "[sim]")

@@ -173,10 +173,13 @@ public:
     /// (one pass fewer per step), so between the n steps the velocities are
     /// those of the half-step, and the external loads (f_ext, t_ext) are
     /// read as they are at the call. Use it where nothing looks at the
-    /// particles between the steps; wall_peaks() sees every step.
+    /// particles between the steps; wall_peaks() sees every step. If a step
+    /// throws (a time-step refusal at bond formation, a broken list), the
+    /// state is that of step() at the same point: f then holds the loads
+    /// the step had started (m g + f_ext), not the last evaluation.
     void advance(long n);
     /// The largest |F| of each wall's load, and when, since the last
-    /// reset_wall_peaks() (or initialise()).
+    /// reset_wall_peaks() (or initialise(), or read_checkpoint()).
     const std::vector<WallPeak>& wall_peaks() const { return wall_peaks_; }
     void reset_wall_peaks();
     /// Creates bonds between all pairs within their contact radii whose
@@ -220,9 +223,10 @@ public:
 
 private:
     /// Evaluates all forces at the current state. With `kick` (called from
-    /// step(), after the drift pass, which has set F = m g + f_ext and
-    /// T = t_ext), the wall loop and a vector pass also apply the second
-    /// half-kick of velocity Verlet.
+    /// step_once(), after the drift pass, which has set F = m g + f_ext and
+    /// T = t_ext for the direct path; the gather path starts them itself),
+    /// the wall loop and a vector pass also apply the second half-kick of
+    /// velocity Verlet, unless `defer_kick` leaves it to the next step.
     void compute_forces(bool kick, bool defer_kick = false);
     /// One step; `pre_kick`: the last step's second half-kick is pending
     /// (defer_kick), `defer_kick`: leave this step's pending.
