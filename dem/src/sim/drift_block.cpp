@@ -56,25 +56,40 @@ void store3(double* to, const double (*from)[kBlock], int m)
     }
 }
 
-// Pass 1: kick, drift, the work term, |w|^2 h^2 (0 for a fixed particle) and its series.
-void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt, double h)
+// A half-kick of the lanes with on[q] != 0: v += (h/m) F, w += (h/I) T, and
+// their external work (f_ext.v + t_ext.w) h in work[q] (every lane).
+using Col3 = double[3][kBlock];
+inline __attribute__((always_inline)) void half_kick(Col3& V, Col3& W, const Col3& F, const Col3& T, const Col3& FE,
+                                                     const Col3& TE, const double* on, double* work, int m,
+                                                     const double* IM, const double* II, double h)
 {
 #pragma omp simd
     for (int q = 0; q < m; ++q) {
-        const bool free = s.free[q] != 0.0;
+        const bool kick = on[q] != 0.0;
         const double sv = h * IM[q], sw = h * II[q];
         double v[3], w[3];
         for (int e = 0; e < 3; ++e) {
-            v[e] = free ? s.v[e][q] + sv * s.f[e][q] : s.v[e][q];
-            w[e] = free ? s.w[e][q] + sw * s.t[e][q] : s.w[e][q];
-            s.v[e][q] = v[e];
-            s.w[e][q] = w[e];
-            s.x[e][q] += dt * v[e];
+            v[e] = kick ? V[e][q] + sv * F[e][q] : V[e][q];
+            w[e] = kick ? W[e][q] + sw * T[e][q] : W[e][q];
+            V[e][q] = v[e];
+            W[e][q] = w[e];
         }
-        const double fv = (s.fe[0][q] * v[0] + s.fe[1][q] * v[1]) + s.fe[2][q] * v[2];
-        const double tw = (s.te[0][q] * w[0] + s.te[1][q] * w[1]) + s.te[2][q] * w[2];
-        s.work[q] = (fv + tw) * h;
-        const double x2 = ((w[0] * w[0] + w[1] * w[1]) + w[2] * w[2]) * (h * h);
+        const double fv = (FE[0][q] * v[0] + FE[1][q] * v[1]) + FE[2][q] * v[2];
+        const double tw = (TE[0][q] * w[0] + TE[1][q] * w[1]) + TE[2][q] * w[2];
+        work[q] = (fv + tw) * h;
+    }
+}
+
+// Pass 1: kick (the work term in s.work), drift, |w|^2 h^2 (0 for a fixed
+// particle) and its series.
+void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt, double h)
+{
+    half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.free, s.work, m, IM, II, h);
+#pragma omp simd
+    for (int q = 0; q < m; ++q) {
+        const bool free = s.free[q] != 0.0;
+        for (int e = 0; e < 3; ++e) s.x[e][q] += dt * s.v[e][q];
+        const double x2 = ((s.w[0][q] * s.w[0][q] + s.w[1][q] * s.w[1][q]) + s.w[2][q] * s.w[2][q]) * (h * h);
         s.x2[q] = free ? x2 : 0.0;
         // The series only where it is used (free particles, small turns),
         // so that no discarded lane can overflow: OpenFOAM traps it.
@@ -116,29 +131,6 @@ int far_from(const Scratch& s, int m, const double* X0, double lim2)
         far |= !(((dx * dx + dy * dy) + dz * dz) <= lim2);
     }
     return far;
-}
-
-// A half-kick of the lanes with on[q] != 0: v += (h/m) F, w += (h/I) T, and
-// their external work (f_ext.v + t_ext.w) h in work[q] (every lane).
-using Col3 = double[3][kBlock];
-inline __attribute__((always_inline)) void half_kick(Col3& V, Col3& W, const Col3& F, const Col3& T, const Col3& FE, const Col3& TE, const double* on,
-               double* work, int m, const double* IM, const double* II, double h)
-{
-#pragma omp simd
-    for (int q = 0; q < m; ++q) {
-        const bool kick = on[q] != 0.0;
-        const double sv = h * IM[q], sw = h * II[q];
-        double v[3], w[3];
-        for (int e = 0; e < 3; ++e) {
-            v[e] = kick ? V[e][q] + sv * F[e][q] : V[e][q];
-            w[e] = kick ? W[e][q] + sw * T[e][q] : W[e][q];
-            V[e][q] = v[e];
-            W[e][q] = w[e];
-        }
-        const double fv = (FE[0][q] * v[0] + FE[1][q] * v[1]) + FE[2][q] * v[2];
-        const double tw = (TE[0][q] * w[0] + TE[1][q] * w[1]) + TE[2][q] * w[2];
-        work[q] = (fv + tw) * h;
-    }
 }
 
 // The second kick's block.
@@ -242,14 +234,13 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         for (int q = 0; q < m; ++q)
             if (!fixed[q]) ext += s.work[q];
         rotate(s, m, h);
-        if (a.reset) {
-            const double* const M = a.mass + b0;
+        // The next loads start at F = m g + f_ext, T = t_ext.
+        const double* const M = a.mass + b0;
 #pragma omp simd
-            for (int q = 0; q < m; ++q)
-                for (int e = 0; e < 3; ++e) s.f[e][q] = M[q] * a.g[e] + s.fe[e][q];
-            store3(a.f + 3 * b0, s.f, m);
-            store3(a.t + 3 * b0, s.te, m);
-        }
+        for (int q = 0; q < m; ++q)
+            for (int e = 0; e < 3; ++e) s.f[e][q] = M[q] * a.g[e] + s.fe[e][q];
+        store3(a.f + 3 * b0, s.f, m);
+        store3(a.t + 3 * b0, s.te, m);
         store3(a.x + 3 * b0, s.x, m);
         store3(a.v + 3 * b0, s.v, m);
         store3(a.w + 3 * b0, s.w, m);

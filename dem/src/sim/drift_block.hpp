@@ -16,8 +16,8 @@
 // - `pre_kick`: the pass first applies the previous step's second
 //   half-kick (below) to every free particle, with the same loads, so that
 //   two steps need one pass between their force evaluations (advance()).
-// - `reset`: the pass then starts the next loads of every particle,
-//   F = m g + f_ext, T = t_ext (saving compute_forces a pass).
+// The pass then starts the next loads of every particle, F = m g + f_ext,
+// T = t_ext (saving compute_forces a pass).
 //
 // Second half, after the loads: v += (h/m) F, w += (h/I) T and the external
 // work (f_ext.v + t_ext.w) h, for the particles that are not fixed and are
@@ -48,9 +48,8 @@ struct DriftArrays {
     const double* inv_inertia;
     const std::uint8_t* fixed;
     const double* x0;  ///< positions at the last list build, or null
-    const double* mass = nullptr;  ///< with reset: the masses
-    double g[3] = {0, 0, 0};        ///< with reset: gravity
-    bool reset = false;             ///< start the next loads (see above)
+    const double* mass = nullptr;  ///< first_half_step: the masses (for m g)
+    double g[3] = {0, 0, 0};        ///< first_half_step: gravity
     bool pre_kick = false;          ///< apply the last step's second half-kick first
 };
 

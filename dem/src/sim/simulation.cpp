@@ -1328,7 +1328,6 @@ void Simulation::step_once(bool pre_kick, bool defer_kick)
     arrays.x0 = x0.size() == n && n > 0 ? flat(x0) : nullptr;
     arrays.mass = p.mass.data();
     for (int e = 0; e < 3; ++e) arrays.g[e] = settings.gravity[e];
-    arrays.reset = true;
     arrays.pre_kick = pre_kick;
 #pragma omp parallel for schedule(static) reduction(| : moved_far)
     for (long blk = 0; blk < nblocks; ++blk) {

@@ -120,7 +120,6 @@ double kernel(State& s, std::size_t i0, std::size_t i1, double dt, double lim2, 
               double& kick_work)
 {
     drift_kernel::DriftArrays a = arrays_of(s);
-    a.reset = true;
     a.pre_kick = pre_kick;
     for (int e = 0; e < 3; ++e) a.g[e] = gravity[e];
     return drift_kernel::first_half_step(a, i0, i1, dt, lim2, far, kick_work);
