@@ -26,11 +26,14 @@ void BondStore::add(Index ia, Index ib, int t, double rb, const Vec3& xa, const 
     force_b.push_back(Vec3::Zero());
     torque_a.push_back(Vec3::Zero());
     torque_b.push_back(Vec3::Zero());
+    ++edits;
 }
 
 void BondStore::clear()
 {
+    const std::uint64_t e = edits;
     *this = BondStore{};
+    edits = e + 1;
 }
 
 }  // namespace dem

@@ -127,7 +127,7 @@ void Simulation::prepare()
     block_tally_.assign(nblocks * 5, 0.0);
     wall_loads_.assign(nw, WallLoad{});
     wall_peaks_.assign(nw, WallPeak{});
-    if (bonds.size() != indexed_bonds_) index_bonds();  // bonds added through the API
+    if (bonds_changed()) index_bonds();  // bonds added through the API
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
 }
 
@@ -196,6 +196,7 @@ void Simulation::index_bonds()
         sorted.n_prev.set(s, sign * bonds.n_prev.get(k));
         sorted.utilisation[s] = bonds.utilisation[k];
     }
+    sorted.edits = bonds.edits + 1;  // a store of its own: counted on from the old one
     bonds = std::move(sorted);
     // Weibull strength factors, from the ids (strength_scatter.hpp); only
     // stored when some bond type has scatter.
@@ -224,7 +225,7 @@ void Simulation::index_bonds()
         bgather_[next[bonds.b[k]]++] = static_cast<int>(2 * k + 1);
         bgather_[next[bonds.a[k]]++] = static_cast<int>(2 * k);
     }
-    indexed_bonds_ = bonds.size();
+    indexed_edits_ = bonds.edits;
 }
 
 TimeStepReport Simulation::time_step_report() const
@@ -532,11 +533,11 @@ inline bool shares_vertex(const std::array<int, 3>& a, const std::array<int, 3>&
 
 }  // namespace
 
-void Simulation::compute_forces(bool kick, bool defer_kick)
+void Simulation::compute_forces(bool in_step, bool defer_kick)
 {
     // With defer_kick, the second half-kick is left to the next step's drift
     // pass (advance()); the loads are those of a kick now.
-    const bool kick_now = kick && !defer_kick;
+    const bool kick_now = in_step && !defer_kick;
     const bool tally = settings.dissipation_tally;
     ParticleStore& p = particles;
     const double dt = settings.time_step;
@@ -545,7 +546,7 @@ void Simulation::compute_forces(bool kick, bool defer_kick)
     // Bonds added through the API (BondStore::add) since the last index:
     // into id order, with their gather lists and strength factors, and the
     // time step checked again (as create_bonds() does).
-    if (bonds.size() != indexed_bonds_) {
+    if (bonds_changed()) {
         index_bonds();
         if (initialised_) check_time_step();
     }
@@ -565,7 +566,7 @@ void Simulation::compute_forces(bool kick, bool defer_kick)
 #endif
     update_owners(parts);
     const bool direct = direct_;
-    if (direct && !kick) {  // in a step, the drift pass has started the loads
+    if (direct && !in_step) {  // in a step, the drift pass has started the loads
         // Raw pointers: Eigen's vector stores may alias anything, so the
         // vectors' own pointers would be reloaded after each one.
         Vec3* const f = p.f.data();
@@ -890,7 +891,7 @@ void Simulation::compute_forces(bool kick, bool defer_kick)
         for (long blk = 0; blk < nblocks; ++blk) work_in_ += block_work_[blk];
     if (tally) {
         if (defer_kick) throw StateError("Simulation: the dissipation tally needs each step's kick (internal error)");
-        tally_step(kick);
+        tally_step(in_step);
     }
     if (n_broke > 0) record_breaks();
 }
@@ -1106,8 +1107,10 @@ void Simulation::update_owners(int parts)
     // the terms that must wait for an earlier part, per part and list, and
     // make room for them.
     long terms = 0, waiting = 0;
-    std::vector<long> pair_wait(parts, 0), bond_wait(parts, 0);
-    auto own = [&](std::vector<int>& owner, std::vector<long>& wait, Index q, int part) {
+    owner_wait_.assign(2 * static_cast<std::size_t>(parts), 0);  // keeps its room: no allocation after the first
+    long* const pair_wait = owner_wait_.data();
+    long* const bond_wait = pair_wait + parts;
+    auto own = [&](std::vector<int>& owner, long* wait, Index q, int part) {
         if (owner[q] < 0) owner[q] = part;
         wait[part] += owner[q] != part;
         waiting += owner[q] != part;
@@ -1135,7 +1138,7 @@ void Simulation::update_owners(int parts)
     direct_ = parts == 1 || 8 * waiting <= terms;
 }
 
-void Simulation::tally_step(bool kick)
+void Simulation::tally_step(bool in_step)
 {
     // Powers at the on-step velocities: walls (from the gather), pairs, bonds.
     double power[5] = {0, 0, 0, 0, 0};  // normal, tangential, friction, rolling, bond; W
@@ -1150,7 +1153,7 @@ void Simulation::tally_step(bool kick)
     // tally at t_n is the work applied up to t_n to O(dt^2) (velocity Verlet
     // applies F_n as two half-kicks, dt F_n.v_n in all).
     const double h = 0.5 * settings.time_step;
-    if (kick) {
+    if (in_step) {
         for (int c = 0; c < 5; ++c) tally_[c] += h * (tally_power_[c] + power[c]);
         tally_[t_friction] -= state - tally_spring_;  // the spring energy taken up counts against slip
     }

@@ -140,7 +140,7 @@ TEST_CASE("Velocity Verlet is time-reversible", "[sim]")
 namespace {
 // Runs a damped, frictional, bonded-and-contact system and returns its state by id.
 std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool* direct = nullptr,
-                            bool api_bonds = false, bool fused = false)
+                            bool api_bonds = false, bool fused = false, bool readd = false)
 {
     omp_set_num_threads(threads);
     Simulation s;
@@ -169,6 +169,15 @@ std::vector<Vec3> run_mixed(int threads, bool reversed_storage, int steps, bool*
     s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
     s.settings.time_step = 5e-8;
     s.initialise();
+    if (readd) {  // the same bonds again, cleared and added in reverse order, every other one turned round
+        const BondStore old = s.bonds;
+        s.bonds.clear();
+        for (std::size_t k = old.size(); k-- > 0;) {
+            const bool turned = k % 2 == 1;
+            const Index a = turned ? old.b[k] : old.a[k], b = turned ? old.a[k] : old.b[k];
+            s.bonds.add(a, b, old.type[k], old.radius[k], s.particles.x[a], s.particles.x[b]);
+        }
+    }
     for (auto& v : s.particles.v) v = Vec3(0, 0, -1.5);
     if (fused) {  // advance() in unequal runs
         for (int done = 0, n = 1; done < steps; done += n, n = 3 * n + 1) s.advance(std::min(n, steps - done));
@@ -194,6 +203,21 @@ TEST_CASE("Bonds added through the API are indexed like those of create_bonds()"
     CHECK(made[0].y() > 0);  // and some broke
     CHECK(made == api_1);
     CHECK(made == api_2);
+}
+
+TEST_CASE("A bond store cleared and refilled with as many bonds is indexed again", "[sim]")
+{
+    // After initialise() the bonds are cleared and the same ones added in
+    // another order: the count is unchanged, so only the store's edit count
+    // tells the simulation to sort and index them again.
+    const auto made = run_mixed(1, false, 3000);
+    bool direct = true;
+    const auto readd_1 = run_mixed(1, false, 3000, nullptr, false, false, true);
+    const auto readd_2 = run_mixed(2, true, 3000, &direct, false, false, true);
+    CHECK_FALSE(direct);
+    CHECK(made[0].y() > 0);  // some bonds broke
+    CHECK(made == readd_1);
+    CHECK(made == readd_2);
 }
 
 TEST_CASE("Results are bit-identical for any storage order and thread count", "[sim]")

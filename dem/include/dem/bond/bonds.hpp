@@ -66,6 +66,10 @@ struct BondStore {
     // per-particle gather of Simulation::compute_forces adds them); left as
     // they were when the loads go straight onto the particles.
     std::vector<Vec3> force_b, torque_a, torque_b;
+    /// Counts the calls of add() and clear(), so that a Simulation sees a
+    /// changed store (and re-indexes it) even when the bond count is the same.
+    /// Edits made straight to the vectors above are not counted.
+    std::uint64_t edits = 0;
 
     std::size_t size() const { return a.size(); }
     void add(Index ia, Index ib, int t, double rb, const Vec3& xa, const Vec3& xb);

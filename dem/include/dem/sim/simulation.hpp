@@ -222,24 +222,28 @@ public:
     void check_finite() const;
 
 private:
-    /// Evaluates all forces at the current state. With `kick` (called from
-    /// step_once(), after the drift pass, which has set F = m g + f_ext and
-    /// T = t_ext for the direct path; the gather path starts them itself),
-    /// the wall loop and a vector pass also apply the second half-kick of
-    /// velocity Verlet, unless `defer_kick` leaves it to the next step.
-    void compute_forces(bool kick, bool defer_kick = false);
+    /// Evaluates all forces at the current state. With `in_step` (called
+    /// from step_once(), after the drift pass, which has set F = m g + f_ext
+    /// and T = t_ext for the direct path; the gather path starts them
+    /// itself), the wall loop and a vector pass also apply the second
+    /// half-kick of velocity Verlet, unless `defer_kick` leaves it to the
+    /// next step. Without it (initialise()), the loads start here and no
+    /// velocity changes.
+    void compute_forces(bool in_step, bool defer_kick = false);
     /// One step; `pre_kick`: the last step's second half-kick is pending
     /// (defer_kick), `defer_kick`: leave this step's pending.
     void step_once(bool pre_kick, bool defer_kick);
     void pair_forces(bool direct, int parts);  // the pair contacts of compute_forces
     void update_owners(int parts);  // pair_owner_, bond_owner_ and direct_ for `parts` parts
-    /// Advances the dissipation tally by this evaluation (after the kick).
-    void tally_step(bool kick);
+    /// Advances the dissipation tally by this evaluation (after the kick);
+    /// `in_step` as for compute_forces (without it only the powers are kept).
+    void tally_step(bool in_step);
     /// Adds the pair and bond dissipation powers (and the spring energies) of this evaluation.
     void tally_pairs_and_bonds(double* power, double& state);
     void rebuild_lists();
     void set_pair_coeffs();  // coeff_table_ and pair_cidx_ for the current pairs
     void index_bonds();  // sort bonds by id pair, build the gather lists
+    bool bonds_changed() const { return bonds.edits != indexed_edits_; }  // since index_bonds()
     void record_breaks();
     double mechanical_energy() const;
     void check_time_step() const;
@@ -298,7 +302,8 @@ private:
     std::vector<double> block_kick_work_;  // the deferred second kick's, per block
     double pending_work_ = 0;           // a step's work whose kick is deferred
     bool no_ext_loads_ = false;         // in advance(): f_ext and t_ext are all +0.0
-    std::size_t indexed_bonds_ = 0;     // bonds.size() at the last index_bonds()
+    std::vector<long> owner_wait_;      // update_owners(): waiting terms per part, pairs then bonds
+    std::uint64_t indexed_edits_ = 0;   // bonds.edits after the last index_bonds()
     std::vector<WallPeak> wall_peaks_;
     std::vector<WallLoad> wall_loads_;
     std::vector<BreakEvent> events_;
