@@ -50,10 +50,10 @@ void CellList::find_pairs(const std::vector<Vec3>& x, const std::vector<double>&
 
     const int nt = omp_get_max_threads();
     if (static_cast<int>(per_thread_.size()) < nt) per_thread_.resize(nt);
-    for (int t = 0; t < nt; ++t) per_thread_[t].clear();  // a smaller team leaves some unused
+    for (int t = 0; t < nt; ++t) per_thread_[t].v.clear();  // a smaller team leaves some unused
 #pragma omp parallel
     {
-        std::vector<Pair>& mine = per_thread_[omp_get_thread_num()];
+        std::vector<Pair>& mine = per_thread_[omp_get_thread_num()].v;
 #pragma omp for schedule(static)
         for (long i = 0; i < static_cast<long>(n); ++i) {
             const Index c = cell_of_[i];
@@ -86,7 +86,7 @@ void CellList::find_pairs(const std::vector<Vec3>& x, const std::vector<double>&
     bool ids_in_order = true;
     for (std::size_t i = 1; i < n && ids_in_order; ++i) ids_in_order = id[i] > id[i - 1];
     if (ids_in_order) {
-        for (int t = 0; t < nt; ++t) out.insert(out.end(), per_thread_[t].begin(), per_thread_[t].end());
+        for (int t = 0; t < nt; ++t) out.insert(out.end(), per_thread_[t].v.begin(), per_thread_[t].v.end());
         for (std::size_t k0 = 0; k0 < out.size();) {
             std::size_t k1 = k0 + 1;
             while (k1 < out.size() && out[k1].i == out[k0].i) ++k1;
@@ -102,7 +102,7 @@ void CellList::find_pairs(const std::vector<Vec3>& x, const std::vector<double>&
     }
     keyed_.clear();
     for (int t = 0; t < nt; ++t)
-        for (const Pair& p : per_thread_[t]) keyed_.push_back(Keyed{id[p.i], id[p.j], p});
+        for (const Pair& p : per_thread_[t].v) keyed_.push_back(Keyed{id[p.i], id[p.j], p});
     std::sort(keyed_.begin(), keyed_.end(), [](const Keyed& u, const Keyed& v) {
         return u.a != v.a ? u.a < v.a : u.b < v.b;
     });

@@ -32,7 +32,12 @@ private:
     double h_ = 1;
     long nx_ = 0, ny_ = 0, nz_ = 0;
     std::vector<Index> cell_start_, cell_items_, cell_of_, cell_next_;
-    std::vector<std::vector<Pair>> per_thread_;
+    // One list per thread, each on cache lines of its own: adjacent vector
+    // headers would share a line that every push_back writes (false sharing).
+    struct alignas(64) ThreadPairs {
+        std::vector<Pair> v;
+    };
+    std::vector<ThreadPairs> per_thread_;
     struct Keyed { Id a, b; Pair p; };
     std::vector<Keyed> keyed_;
 };
