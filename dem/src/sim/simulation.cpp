@@ -635,11 +635,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
     kick_arrays.inv_inertia = inv_inertia_.data();
     kick_arrays.fixed = p.fixed.data();
 
-    // Blocks dealt out in turn: the wall contacts, mostly in a few blocks
-    // (the particles near a wall), are then shared by the threads. Each
-    // block's sums are its own, added in block order below: the same bits
-    // for any schedule.
-#pragma omp parallel for schedule(static, 1)
+#pragma omp parallel for schedule(static)
     for (long blk = 0; blk < nblocks; ++blk) {
         WallLoad* bw = nw ? &block_wall_[blk * nw] : nullptr;
         for (std::size_t w = 0; w < nw; ++w) bw[w] = WallLoad{};
