@@ -383,12 +383,16 @@ void Simulation::rebuild_lists()
     for (std::size_t m = 0; m < meshes.size(); ++m) {
         const MeshWall& w = meshes[m];
         MeshCandidates& mc = mesh_cand_[m];
-        struct Cand { Id pid; Index p; int tri; Vec3 xi, mr; };
-        std::vector<Cand> old;
+        // The buffers keep their room from one rebuild to the next: no allocation
+        // once they have grown (std::sort allocates nothing; std::stable_sort would).
+        using Cand = MeshCandidate;
+        std::vector<Cand>& old = cand_old_;
+        std::vector<Cand>& now = cand_now_;
+        old.clear();
+        now.clear();
         for (std::size_t i = 0; i < n; ++i)
             for (int c = mc.off.empty() ? 0 : mc.off[i]; !mc.off.empty() && c < mc.off[i + 1]; ++c)
                 old.push_back(Cand{particles.id[i], static_cast<Index>(i), mc.tri[c], mc.xi[c], mc.mr[c]});
-        std::vector<Cand> now;
         for (std::size_t t = 0; t < w.triangles.size(); ++t) {
             const Vec3& a = w.vertices[w.triangles[t][0]];
             const Vec3& b = w.vertices[w.triangles[t][1]];
@@ -416,7 +420,8 @@ void Simulation::rebuild_lists()
             }
         }
         // CSR by storage index; within a particle, triangles ascending.
-        std::stable_sort(now.begin(), now.end(), [](const Cand& u, const Cand& v) { return u.p < v.p; });
+        std::sort(now.begin(), now.end(),
+                  [](const Cand& u, const Cand& v) { return u.p != v.p ? u.p < v.p : u.tri < v.tri; });
         mc.off.assign(n + 1, 0);
         mc.particle.resize(now.size());
         mc.tri.resize(now.size());
@@ -435,6 +440,7 @@ void Simulation::rebuild_lists()
     mesh_time_at_build_ = time_;
     tracker_.reset(particles.x);
     ++list_version_;
+    ++list_builds_;
 }
 
 void Simulation::set_pair_coeffs()

@@ -208,6 +208,9 @@ public:
     /// The pair and bond terms that wait for an earlier thread's part (at
     /// most; see compute_forces), for tests and diagnostics.
     std::size_t waiting_loads() const { return waiting_; }
+    /// How often the neighbour lists have been built (initialise() and each
+    /// Verlet rebuild), for tests and diagnostics.
+    std::size_t list_builds() const { return list_builds_; }
     /// Bond type index for a material pair, -1 when the pair does not bond.
     int bond_type_of(int mat_a, int mat_b) const;
 
@@ -292,6 +295,14 @@ private:
         std::vector<int> off;       // per particle
     };
     std::vector<MeshCandidates> mesh_cand_;
+    struct MeshCandidate {  // rebuild_lists(): one (particle, triangle) with its history
+        Id pid;
+        Index p;
+        int tri;
+        Vec3 xi, mr;
+    };
+    std::vector<MeshCandidate> cand_old_, cand_now_;  // rebuild_lists()' buffers
+    std::size_t list_builds_ = 0;                      // rebuild_lists() calls
     std::vector<double> mesh_extent_;  // max vertex distance from the centre (rigid: constant)
     double mesh_time_at_build_ = 0;
     // Wall loads and external work, summed per fixed block of particles and

@@ -1,0 +1,120 @@
+// No allocation in the time loop: the global operator new of this test
+// binary counts its calls while a window is open, and a run with every part
+// of the step (pairs in touch, bonds, a plane and a mesh wall, rolling
+// resistance, neighbour-list rebuilds) must make none once its buffers have
+// grown.
+#include "../support.hpp"
+
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+
+void* counted(std::size_t n)
+{
+    if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+    if (void* p = std::malloc(n ? n : 1)) return p;
+    throw std::bad_alloc();
+}
+
+void* counted_aligned(std::size_t n, std::align_val_t a)
+{
+    if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+    const std::size_t al = static_cast<std::size_t>(a);
+    if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;  // size a multiple of the alignment
+    throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted(n); }
+void* operator new[](std::size_t n) { return counted(n); }
+void* operator new(std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace {
+using namespace dem;
+
+// A bonded 6 x 6 x 8 block (overlapping neighbours, as in the benchmark)
+// gliding at 2 m/s along x without gravity, between a floor plane it rests
+// on and a mesh side wall that its side layer touches; frictionless walls
+// would let it glide for ever, so the steps see a steady state with list
+// rebuilds every ~250 steps and a fixed set of contacts.
+void gliding_block(Simulation& s, bool tally)
+{
+    test::one_material(s, 2600, 1.5e9, 0.28, 0.5, 0.4, 0.05);
+    s.materials.set_interaction(0, 1, Interaction{0.5, 0.0, 0.0});  // walls: no friction
+    s.settings.rolling_law = "constant_directional_torque";
+    s.settings.gravity = Vec3::Zero();
+    s.settings.dissipation_tally = tally;
+    const double r = 0.5e-3, a = 0.9999 * 2 * r;
+    Id id = 1;
+    for (int k = 0; k < 8; ++k)
+        for (int j = 0; j < 6; ++j)
+            for (int i = 0; i < 6; ++i) s.particles.add(id++, 0, Vec3(i * a, j * a, r + k * a), r, 1.01 * r);
+    s.bond_types.push_back(test::bond_type(1.9e12, 1.9e12, 1e30, 1e30));
+    s.settings.form_bonds = true;
+    s.planes.push_back(PlaneWall{"floor", 1, Vec3(0, 0, 1e-7), Vec3(0, 0, 1), Vec3::Zero()});
+    MeshWall side;  // the plane y = -r, overlapping the side layer by 0.1 um, long in x
+    side.name = "side";
+    side.material = 1;
+    const double y = -r + 1e-7;
+    side.vertices0 = {Vec3(-0.05, y, -0.01), Vec3(0.05, y, -0.01), Vec3(0.05, y, 0.02), Vec3(-0.05, y, 0.02)};
+    side.triangles = {{0, 2, 1}, {0, 3, 2}};
+    side.centre0 = Vec3(0, y, 0.005);
+    side.vertices = side.vertices0;
+    s.meshes.push_back(side);
+    s.settings.time_step = 1e-7;
+    s.initialise();
+    for (auto& v : s.particles.v) v = Vec3(2.0, 0.0, 0.0);
+}
+}  // namespace
+
+TEST_CASE("The time loop allocates nothing once its buffers have grown", "[sim]")
+{
+    for (const int threads : {1, 2}) {
+        for (const bool tally : {false, true}) {
+            omp_set_num_threads(threads);
+            Simulation s;
+            gliding_block(s, tally);
+            s.advance(3000);  // the buffers grow to the run's needs
+            const std::size_t builds0 = s.list_builds();
+            allocations = 0;
+            counting = true;
+            s.advance(1500);
+            for (int k = 0; k < 500; ++k) s.step();
+            counting = false;
+            INFO("threads " << threads << ", tally " << tally);
+            CHECK(s.list_builds() >= builds0 + 4);  // the window saw rebuilds
+            CHECK(s.contacts_in_touch() > 500);     // and pairs in touch
+            CHECK(s.intact_bonds() == s.bonds.size());
+            CHECK(allocations.load() == 0);
+        }
+    }
+    omp_set_num_threads(omp_get_num_procs());
+}
+
+TEST_CASE("The allocation counter of this test binary counts", "[sim]")
+{
+    // The check above is only as good as the counter: a vector that grows
+    // inside the window must be counted.
+    std::vector<double> v;
+    allocations = 0;
+    counting = true;
+    v.resize(1000);
+    counting = false;
+    CHECK(allocations.load() >= 1);
+}
