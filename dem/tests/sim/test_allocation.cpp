@@ -8,9 +8,13 @@
 #include <catch2/catch.hpp>
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <random>
+#include <utility>
+#include <vector>
 
 namespace {
 std::atomic<bool> counting{false};
@@ -49,11 +53,11 @@ namespace {
 using namespace dem;
 
 // A bonded 6 x 6 x 8 block (overlapping neighbours, as in the benchmark)
-// gliding at 2 m/s along x without gravity, between a floor plane it rests
-// on and a mesh side wall that its side layer touches; frictionless walls
-// would let it glide for ever, so the steps see a steady state with list
-// rebuilds every ~250 steps and a fixed set of contacts.
-void gliding_block(Simulation& s, bool tally)
+// gliding at 2 m/s along x without gravity, over a floor plane and along a
+// mesh side wall that its layers touch (0.1 um); the walls are frictionless,
+// so the steps see a steady state: list rebuilds every ~125 steps and the
+// same contacts.
+void gliding_block(Simulation& s, bool tally, bool shuffled)
 {
     test::one_material(s, 2600, 1.5e9, 0.28, 0.5, 0.4, 0.05);
     s.materials.set_interaction(0, 1, Interaction{0.5, 0.0, 0.0});  // walls: no friction
@@ -61,10 +65,21 @@ void gliding_block(Simulation& s, bool tally)
     s.settings.gravity = Vec3::Zero();
     s.settings.dissipation_tally = tally;
     const double r = 0.5e-3, a = 0.9999 * 2 * r;
+    std::vector<std::pair<Id, Vec3>> pts;
     Id id = 1;
     for (int k = 0; k < 8; ++k)
         for (int j = 0; j < 6; ++j)
-            for (int i = 0; i < 6; ++i) s.particles.add(id++, 0, Vec3(i * a, j * a, r + k * a), r, 1.01 * r);
+            for (int i = 0; i < 6; ++i) pts.push_back({id++, Vec3(i * a, j * a, r + k * a)});
+    // Shuffled: the ids dealt out at random over the lattice, so that the
+    // pairs and bonds (in id order) of two threads' parts share many
+    // particles and the loads take the gather path.
+    if (shuffled) {
+        std::vector<Id> ids;
+        for (const auto& pt : pts) ids.push_back(pt.first);
+        std::shuffle(ids.begin(), ids.end(), std::mt19937_64(7));
+        for (std::size_t q = 0; q < pts.size(); ++q) pts[q].first = ids[q];
+    }
+    for (const auto& [pid, x] : pts) s.particles.add(pid, 0, x, r, 1.01 * r);
     s.bond_types.push_back(test::bond_type(1.9e12, 1.9e12, 1e30, 1e30));
     s.settings.form_bonds = true;
     s.planes.push_back(PlaneWall{"floor", 1, Vec3(0, 0, 1e-7), Vec3(0, 0, 1), Vec3::Zero()});
@@ -85,24 +100,28 @@ void gliding_block(Simulation& s, bool tally)
 
 TEST_CASE("The time loop allocates nothing once its buffers have grown", "[sim]")
 {
-    for (const int threads : {1, 2}) {
-        for (const bool tally : {false, true}) {
-            omp_set_num_threads(threads);
-            Simulation s;
-            gliding_block(s, tally);
-            s.advance(3000);  // the buffers grow to the run's needs
-            const std::size_t builds0 = s.list_builds();
-            allocations = 0;
-            counting = true;
-            s.advance(1500);
-            for (int k = 0; k < 500; ++k) s.step();
-            counting = false;
-            INFO("threads " << threads << ", tally " << tally);
-            CHECK(s.list_builds() >= builds0 + 4);  // the window saw rebuilds
-            CHECK(s.contacts_in_touch() > 500);     // and pairs in touch
-            CHECK(s.intact_bonds() == s.bonds.size());
-            CHECK(allocations.load() == 0);
-        }
+    struct Variant {
+        int threads;
+        bool tally, shuffled;
+    };
+    for (const Variant& var : {Variant{1, false, false}, Variant{1, true, false}, Variant{2, false, false},
+                               Variant{2, true, false}, Variant{2, false, true}}) {
+        omp_set_num_threads(var.threads);
+        Simulation s;
+        gliding_block(s, var.tally, var.shuffled);
+        s.advance(3000);  // the buffers grow to the run's needs
+        const std::size_t builds0 = s.list_builds();
+        allocations = 0;
+        counting = true;
+        s.advance(1500);
+        for (int k = 0; k < 500; ++k) s.step();
+        counting = false;
+        INFO("threads " << var.threads << ", tally " << var.tally << ", shuffled " << var.shuffled);
+        if (var.shuffled) CHECK_FALSE(s.direct_loads());  // the gather path
+        CHECK(s.list_builds() >= builds0 + 4);             // the window saw rebuilds
+        CHECK(s.contacts_in_touch() > 500);                // and pairs in touch
+        CHECK(s.intact_bonds() == s.bonds.size());
+        CHECK(allocations.load() == 0);
     }
     omp_set_num_threads(omp_get_num_procs());
 }
