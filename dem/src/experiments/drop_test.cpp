@@ -264,6 +264,8 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
     if (sprung) support.emplace(s.plate_support, sim.planes[plate], dt);
     const long per_bin = std::max(1L, std::lround(s.force_interval / dt));
     r.force_dt = per_bin * dt;
+    // Room for the whole series (no growth in the loop), up to 2^20 bins.
+    r.force.reserve(static_cast<std::size_t>(std::min(s.max_time / r.force_dt + 2.0, 1048576.0)));
     double bin_sum = 0;
     long bin_n = 0;
     bool touched = false;
