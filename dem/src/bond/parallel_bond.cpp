@@ -146,6 +146,7 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
         damp_force->resize(bonds.size());
         damp_moment->resize(bonds.size());
     }
+    if (bonds.size() == 0) return 0;  // nothing to do, not even the threads' start
     const long nb = static_cast<long>(bonds.size());
     // The per-type constants; the buffer grows once (no allocation per step).
     static thread_local std::vector<TypeConstants> tc_buffer;

@@ -603,13 +603,11 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
     dl.owner = bond_owner_.data();
     dl.parts = parts;
     dl.deferred = deferred_.data();
-    // (Without bonds nothing to do: not even the threads' start.)
-    const std::size_t n_broke = bonds.size() == 0 ? 0
-                                                  : update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options,
-                                                                          bond_damping ? &bond_fd_ : nullptr,
-                                                                          bond_damping ? &bond_md_ : nullptr,
-                                                                          tally ? &bond_u_before_ : nullptr,
-                                                                          direct ? &dl : nullptr);
+    const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options,
+                                                      bond_damping ? &bond_fd_ : nullptr,
+                                                      bond_damping ? &bond_md_ : nullptr,
+                                                      tally ? &bond_u_before_ : nullptr,
+                                                      direct && bonds.size() > 0 ? &dl : nullptr);
 
     const std::size_t n = p.size();
     const std::size_t npl = planes.size(), nw = npl + meshes.size();
