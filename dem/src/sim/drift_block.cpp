@@ -80,8 +80,9 @@ inline __attribute__((always_inline)) void half_kick(Col3& V, Col3& W, const Col
     }
 }
 
-// Pass 1: kick (the work term in s.work), drift, |w|^2 h^2 (0 for a fixed
-// particle) and its series.
+// Pass 1: kick (the work term in s.work), drift and, with `Turn`, |w|^2 h^2
+// (0 for a fixed particle) and its series.
+template <bool Turn>
 void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt, double h)
 {
     half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.free, s.work, m, IM, II, h);
@@ -89,14 +90,16 @@ void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt
     for (int q = 0; q < m; ++q) {
         const bool free = s.free[q] != 0.0;
         for (int e = 0; e < 3; ++e) s.x[e][q] += dt * s.v[e][q];
-        const double x2 = ((s.w[0][q] * s.w[0][q] + s.w[1][q] * s.w[1][q]) + s.w[2][q] * s.w[2][q]) * (h * h);
-        s.x2[q] = free ? x2 : 0.0;
-        // The series only where it is used (free particles, small turns),
-        // so that no discarded lane can overflow: OpenFOAM traps it.
-        double c, sc;
-        cos_sinc_series(free && x2 < 1e-4 ? x2 : 0.0, c, sc);
-        s.c[q] = c;
-        s.sc[q] = sc;
+        if constexpr (Turn) {
+            const double x2 = ((s.w[0][q] * s.w[0][q] + s.w[1][q] * s.w[1][q]) + s.w[2][q] * s.w[2][q]) * (h * h);
+            s.x2[q] = free ? x2 : 0.0;
+            // The series only where it is used (free particles, small turns),
+            // so that no discarded lane can overflow: OpenFOAM traps it.
+            double c, sc;
+            cos_sinc_series(free && x2 < 1e-4 ? x2 : 0.0, c, sc);
+            s.c[q] = c;
+            s.sc[q] = sc;
+        }
     }
 }
 
@@ -209,31 +212,38 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         for (int q = 0; q < m; ++q) s.free[q] = fixed[q] ? 0.0 : 1.0;
         load3(s.x, a.x + 3 * b0, m);
         load_kick_inputs(s, a, b0, m);
-        const double* const Q = a.q + 4 * b0;
+        if (a.q) {
+            const double* const Q = a.q + 4 * b0;
 #pragma omp simd
-        for (int q = 0; q < m; ++q)
-            for (int e = 0; e < 4; ++e) s.q[e][q] = Q[4 * q + e];
+            for (int q = 0; q < m; ++q)
+                for (int e = 0; e < 4; ++e) s.q[e][q] = Q[4 * q + e];
+        }
         if (a.pre_kick) {  // the last step's second half-kick, with the same loads
             half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.free, s.work, m, a.inv_mass + b0, a.inv_inertia + b0, h);
             for (int q = 0; q < m; ++q)
                 if (!fixed[q]) kwork += s.work[q];
         }
-        kick_drift(s, m, a.inv_mass + b0, a.inv_inertia + b0, dt, h);
-        // libm for the rare large turns.
-        int big = 0;
-#pragma omp simd reduction(| : big)
-        for (int q = 0; q < m; ++q) big |= !(s.x2[q] < 1e-4);
-        for (int q = 0; big && q < m; ++q) {
-            if (!(s.x2[q] < 1e-4)) {
-                const double x = std::sqrt(s.x2[q]);
-                s.c[q] = std::cos(x);
-                s.sc[q] = std::sin(x) / x;
-            }
-        }
+        if (a.q)
+            kick_drift<true>(s, m, a.inv_mass + b0, a.inv_inertia + b0, dt, h);
+        else
+            kick_drift<false>(s, m, a.inv_mass + b0, a.inv_inertia + b0, dt, h);
         // The work, in particle order.
         for (int q = 0; q < m; ++q)
             if (!fixed[q]) ext += s.work[q];
-        rotate(s, m, h);
+        if (a.q) {
+            // libm for the rare large turns.
+            int big = 0;
+#pragma omp simd reduction(| : big)
+            for (int q = 0; q < m; ++q) big |= !(s.x2[q] < 1e-4);
+            for (int q = 0; big && q < m; ++q) {
+                if (!(s.x2[q] < 1e-4)) {
+                    const double x = std::sqrt(s.x2[q]);
+                    s.c[q] = std::cos(x);
+                    s.sc[q] = std::sin(x) / x;
+                }
+            }
+            rotate(s, m, h);
+        }
         // The next loads start at F = m g + f_ext, T = t_ext.
         const double* const M = a.mass + b0;
 #pragma omp simd
@@ -244,10 +254,12 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         store3(a.x + 3 * b0, s.x, m);
         store3(a.v + 3 * b0, s.v, m);
         store3(a.w + 3 * b0, s.w, m);
-        double* const Qo = a.q + 4 * b0;
+        if (a.q) {
+            double* const Qo = a.q + 4 * b0;
 #pragma omp simd
-        for (int q = 0; q < m; ++q)
-            for (int e = 0; e < 4; ++e) Qo[4 * q + e] = s.q[e][q];
+            for (int q = 0; q < m; ++q)
+                for (int e = 0; e < 4; ++e) Qo[4 * q + e] = s.q[e][q];
+        }
         if (a.x0) moved_far |= far_from(s, m, a.x0 + 3 * b0, lim2);
     }
     kick_work = kwork;

@@ -9,7 +9,8 @@
 //   v += (h/m) F,  w += (h/I) T,  x += dt v,
 //   the external work (f_ext.v + t_ext.w) h,
 //   q <- dq q with dq = (cos(|w| h), sin(|w| h) w/|w|), then
-//   q *= 1.5 - |q|^2/2 (|q| = 1 to first order), when w != 0;
+//   q *= 1.5 - |q|^2/2 (|q| = 1 to first order), when w != 0 (only when
+//   the orientations are integrated: DriftArrays::q not null);
 // a fixed particle only drifts (x += dt v). cos and sin(x)/x come from
 // x^2 = |w|^2 h^2 by their series (exact to double precision for x^2 <
 // 1e-4), and from libm beyond, in a scalar fix-up.
@@ -39,7 +40,7 @@ struct DriftArrays {
     double* x;
     double* v;
     double* w;
-    double* q;
+    double* q;  ///< or null: the orientations are not integrated
     double* f;
     double* t;
     const double* f_ext;  ///< or null: all +0.0

@@ -1326,7 +1326,7 @@ void Simulation::step_once(bool pre_kick, bool defer_kick)
     arrays.x = flat(p.x);
     arrays.v = flat(p.v);
     arrays.w = flat(p.omega);
-    arrays.q = reinterpret_cast<double*>(p.q.data());
+    arrays.q = settings.orientation ? reinterpret_cast<double*>(p.q.data()) : nullptr;
     arrays.f = flat(p.f);
     arrays.t = flat(p.torque);
     arrays.f_ext = no_ext_loads_ ? nullptr : flat(p.f_ext);

@@ -318,6 +318,7 @@ TEST_CASE("advance(n) gives the bits of n calls of step(), with the kicks fused"
         s.meshes.push_back(side);
         for (std::size_t i = 0; i < s.particles.size(); i += 97) s.particles.fixed[i] = 1;
         s.settings.dissipation_tally = tally;
+        s.settings.orientation = true;  // so that q is compared too
         s.initialise();
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
             s.particles.v[i] = Vec3(0.3, 0.1, -5.0);
@@ -429,6 +430,7 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
         Simulation s = gas(64, 0.5, 0.5, true, 9, true);
         s.bond_types[0].normal_strength = s.bond_types[0].shear_strength = 5e5;
         s.settings.dissipation_tally = true;
+        s.settings.orientation = true;
         return s;
     };
     const auto file = std::filesystem::temp_directory_path() / "clamdem_test_checkpoint.bin";
@@ -446,8 +448,10 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     bool same = true;
     for (std::size_t i = 0; i < full.particles.size(); ++i)
         same = same && full.particles.x[i] == rest.particles.x[i] && full.particles.v[i] == rest.particles.v[i]
-               && full.particles.omega[i] == rest.particles.omega[i];
+               && full.particles.omega[i] == rest.particles.omega[i]
+               && full.particles.q[i].coeffs() == rest.particles.q[i].coeffs();
     CHECK(same);
+    CHECK(full.particles.q[0].coeffs() != Quat::Identity().coeffs());  // the orientations did turn
     CHECK(full.break_events().size() == rest.break_events().size());
     CHECK(full.energies().dissipated == rest.energies().dissipated);
     // The dissipation tally continues to the bit as well (checkpoint trailing block).
@@ -458,6 +462,46 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     CHECK(ef.fracture == er.fracture);
     CHECK(ef.dissipated_tally() == er.dissipated_tally());
     std::filesystem::remove(file);
+}
+
+TEST_CASE("Orientation: a free spinning sphere turns by |w| t about w; off, q is left and nothing else changes",
+          "[sim]")
+{
+    // No loads on a free sphere: w stays, and q(t) = (cos(|w| t/2),
+    // sin(|w| t/2) w/|w|) q(0) exactly; the integrator composes the exact
+    // increments, so only rounding (and the renormalisation) separates them.
+    // |w| dt/2 = 0.0195 > 1e-2 takes the libm branch on one sphere and
+    // 2.5e-5 the series on the other.
+    auto run = [](bool orientation) {
+        Simulation s;
+        test::one_material(s, 2600, 1e8, 0.3, 0.5, 0.3, 0.0);
+        s.particles.add(1, 0, Vec3(0, 0, 0), 1e-3, 1.05e-3);
+        s.particles.add(2, 0, Vec3(1e-2, 0, 0), 1e-3, 1.05e-3);
+        s.particles.omega[0] = Vec3(1800.0, -2400.0, 7200.0);  // |w| = 7800 rad/s
+        s.particles.omega[1] = Vec3(0.0, 6.0, 8.0);            // |w| = 10 rad/s
+        s.particles.v[1] = Vec3(0.1, 0.2, -0.3);
+        s.settings.gravity = Vec3(0.0, 0.0, -9.81);
+        s.settings.time_step = 5e-6;  // |w| dt/2 = 0.0195 and 2.5e-5
+        s.settings.orientation = orientation;
+        s.initialise();
+        s.advance(5000);
+        return s;
+    };
+    const Simulation on = run(true), off = run(false);
+    const double t = on.time();
+    for (int i = 0; i < 2; ++i) {
+        const Vec3 w = on.particles.omega[i];
+        const Quat exact(Eigen::AngleAxisd(w.norm() * t, w.normalized()));
+        // The same rotation (q and -q are one rotation).
+        const Eigen::Vector4d c = on.particles.q[i].coeffs();
+        CHECK(std::min((c - exact.coeffs()).norm(), (c + exact.coeffs()).norm()) < 1e-11);
+        CHECK(std::fabs(on.particles.q[i].norm() - 1.0) < 1e-14);
+        CHECK(off.particles.q[i].coeffs() == Quat::Identity().coeffs());
+        CHECK(on.particles.x[i] == off.particles.x[i]);
+        CHECK(on.particles.v[i] == off.particles.v[i]);
+        CHECK(on.particles.omega[i] == off.particles.omega[i]);
+    }
+    CHECK(on.particles.omega[0].norm() * t > 50.0);  // many turns
 }
 
 TEST_CASE("Input guards: time step, radius, NaN, missing interaction", "[sim]")

@@ -4,7 +4,8 @@
 ///
 /// Integration is velocity Verlet for translation and rotation (spheres:
 /// isotropic inertia, so omega is integrated directly; the orientation
-/// quaternion follows by the exact rotation of |omega| dt):
+/// quaternion, when settings.orientation asks for it, follows by the exact
+/// rotation of |omega| dt):
 ///   v(t+dt/2) = v(t) + dt/2 F(t)/m,        w(t+dt/2) = w(t) + dt/2 T(t)/I
 ///   x(t+dt)   = x(t) + dt v(t+dt/2),       q(t+dt) = exp(dt w/2) q(t)
 ///   F(t+dt), T(t+dt) from x(t+dt), v(t+dt/2), w(t+dt/2)
@@ -103,6 +104,13 @@ struct SimulationSettings {
     /// pairs and bonds (about 1.2-1.9x the step time of `clamdem bench`).
     /// Switch it on before initialise(); the drop test does.
     bool dissipation_tally = false;
+    /// Integrate each particle's orientation quaternion (particles.q, see the
+    /// file comment). No force law, output or coupling of clamdem reads it:
+    /// the contact and bond laws work from the spins (omega), and the
+    /// frames show spins. So it is off by default (q then keeps its initial
+    /// value), which saves about 4 % of the step time of `clamdem bench`
+    /// (a); switch it on for code of your own that reads particles.q.
+    bool orientation = false;
     bool form_bonds = false;         ///< create bonds at bond_formation_time
     double bond_formation_time = 0;  ///< s
 };
