@@ -29,8 +29,9 @@
 #
 # Threads: clamdem uses OpenMP (OMP_NUM_THREADS and --threads); LAMMPS uses
 # its OPENMP package (-sf omp -pk omp N) if the executable has it, else MPI
-# ranks (mpirun -np N). Only the time-step loops are compared: clamdem's
-# timed stepping loop and LAMMPS's "Loop time".
+# ranks (mpirun -np N; one rank is run without mpirun, see run_lammps). Only
+# the time-step loops are compared: clamdem's timed stepping loop and
+# LAMMPS's "Loop time".
 #
 # usage: compare_lammps.sh [--steps N] [--threads LIST] [--case a|b|ab] [--quick]
 #                          [--repeat R] [--keep]
@@ -59,7 +60,7 @@ while [[ $# -gt 0 ]]; do
         --quick) steps=200; shift ;;
         --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
         --keep) keep=1; shift ;;
-        -h|--help) sed -n '2,45p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,46p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1' (see --help)" ;;
     esac
 done
@@ -181,6 +182,11 @@ run_lammps() {  # $1 case, $2 threads, $3 log
     [[ -f $inp ]] || write_input "$c" "$inp"
     if [[ $lmp_par == omp ]]; then
         (cd "$work" && OMP_NUM_THREADS=$n "$LMP" -sf omp -pk omp "$n" -in "$inp" -log none -echo none) >"$log" 2>&1
+    elif [[ $n -eq 1 ]]; then
+        # One rank runs without mpirun, as a serial user runs it: on the
+        # 2-core Debian VM, 'mpirun -np 1' made case a's loop 1.0-1.5x
+        # slower from run to run (4.7 s direct, 4.9-7.0 s under mpirun).
+        (cd "$work" && OMP_NUM_THREADS=1 "$LMP" -in "$inp" -log none -echo none) >"$log" 2>&1
     else
         (cd "$work" && OMP_NUM_THREADS=1 mpirun "${mpi_flags[@]}" -np "$n" "$LMP" -in "$inp" -log none -echo none) >"$log" 2>&1
     fi
@@ -195,7 +201,7 @@ kv() {  # value of key $1 in the line $2
 }
 
 echo "clamdem: $CLAMDEM_EXE"
-echo "lammps:  $LMP, $lmp_version, parallel: $([[ $lmp_par == omp ]] && echo "OPENMP package (-sf omp -pk omp N)" || echo "MPI ranks (mpirun -np N), no OPENMP package")"
+echo "lammps:  $LMP, $lmp_version, parallel: $([[ $lmp_par == omp ]] && echo "OPENMP package (-sf omp -pk omp N)" || echo "MPI ranks (mpirun -np N; one rank without mpirun), no OPENMP package")"
 echo "machine: $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 echo "steps:   $steps, $repeat run(s) per tool, alternating; medians and best"
 echo "date:    $(date -u '+%Y-%m-%d %H:%M UTC'), load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
