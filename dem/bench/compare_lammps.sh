@@ -34,13 +34,19 @@
 # LAMMPS's "Loop time".
 #
 # usage: compare_lammps.sh [--steps N] [--threads LIST] [--case a|b|ab] [--quick]
-#                          [--repeat R] [--keep]
+#                          [--repeat R] [--keep] [--no-pin]
 #   --repeat R  run each tool R times per case and thread count, alternating
 #               the tools (default 1; use 5 or more on a shared machine). The
 #               key=value line gives the median wall time of each tool and
 #               ratio= from the medians; *_best_s and ratio_best= use the
 #               fastest run of each.
 #   --keep      keep the work folder (inputs and logs)
+#   --no-pin    do not pin one-thread runs. By default (with taskset and 2 or
+#               more CPUs) run r of each tool is pinned to CPU (r-1) mod
+#               ncpu, the same CPU for both tools: on the 2-vCPU VM one of
+#               the two vCPUs at a time ran 1.1-1.5x slower, and which one
+#               changed over minutes, so an unpinned run's time depended on
+#               where the scheduler put it.
 # clamdem is taken from $CLAMDEM, else $CLAMFOAM_DIR/build/dem/bin/clamdem
 # (CLAMFOAM_DIR defaults to the checkout this script lies in), else clamdem
 # on PATH.
@@ -51,6 +57,7 @@ threads="1,2"
 cases="ab"
 keep=0
 repeat=1
+pin_run=1
 die() { echo "compare_lammps.sh: $*" >&2; exit 2; }
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -60,7 +67,8 @@ while [[ $# -gt 0 ]]; do
         --quick) steps=200; shift ;;
         --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
         --keep) keep=1; shift ;;
-        -h|--help) sed -n '2,46p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        --no-pin) pin_run=0; shift ;;
+        -h|--help) sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1' (see --help)" ;;
     esac
 done
@@ -120,6 +128,10 @@ else
     exit 1
 fi
 [[ -x "$CLAMDEM_EXE" ]] || { echo "compare_lammps.sh: $CLAMDEM_EXE is not executable" >&2; exit 1; }
+
+pin_cpus=0
+if [[ $pin_run -eq 1 ]] && command -v taskset >/dev/null 2>&1; then pin_cpus=$(nproc); fi
+pin=()
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/compare_lammps.XXXXXX")
 if [[ $keep -eq 0 ]]; then trap 'rm -rf "$work"' EXIT; else echo "keeping $work" >&2; fi
@@ -181,12 +193,9 @@ run_lammps() {  # $1 case, $2 threads, $3 log
     local c=$1 n=$2 log=$3 inp="$work/in.$1"
     [[ -f $inp ]] || write_input "$c" "$inp"
     if [[ $lmp_par == omp ]]; then
-        (cd "$work" && OMP_NUM_THREADS=$n "$LMP" -sf omp -pk omp "$n" -in "$inp" -log none -echo none) >"$log" 2>&1
-    elif [[ $n -eq 1 ]]; then
-        # One rank runs without mpirun, as a serial user runs it: on the
-        # 2-core Debian VM, 'mpirun -np 1' made case a's loop 1.0-1.5x
-        # slower from run to run (4.7 s direct, 4.9-7.0 s under mpirun).
-        (cd "$work" && OMP_NUM_THREADS=1 "$LMP" -in "$inp" -log none -echo none) >"$log" 2>&1
+        (cd "$work" && OMP_NUM_THREADS=$n "${pin[@]}" "$LMP" -sf omp -pk omp "$n" -in "$inp" -log none -echo none) >"$log" 2>&1
+    elif [[ $n -eq 1 ]]; then  # one rank: as a serial user runs it, without mpirun
+        (cd "$work" && OMP_NUM_THREADS=1 "${pin[@]}" "$LMP" -in "$inp" -log none -echo none) >"$log" 2>&1
     else
         (cd "$work" && OMP_NUM_THREADS=1 mpirun "${mpi_flags[@]}" -np "$n" "$LMP" -in "$inp" -log none -echo none) >"$log" 2>&1
     fi
@@ -204,6 +213,7 @@ echo "clamdem: $CLAMDEM_EXE"
 echo "lammps:  $LMP, $lmp_version, parallel: $([[ $lmp_par == omp ]] && echo "OPENMP package (-sf omp -pk omp N)" || echo "MPI ranks (mpirun -np N; one rank without mpirun), no OPENMP package")"
 echo "machine: $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 echo "steps:   $steps, $repeat run(s) per tool, alternating; medians and best"
+echo "pinning: $([[ $pin_cpus -gt 1 ]] && echo "one-thread run r of both tools on CPU (r-1) mod $pin_cpus (taskset)" || echo "none")"
 echo "date:    $(date -u '+%Y-%m-%d %H:%M UTC'), load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 summary=()
@@ -215,8 +225,15 @@ for c in $(grep -o . <<<"$cases"); do
         cline="" clog="" loop="" llog="" lwall=""
         cwalls=() lwalls=()
         for ((r = 1; r <= repeat; ++r)); do
+            # One thread: both tools of run r on the same CPU, the CPUs taken in
+            # turn from run to run (see --no-pin).
+            pin=() where=""
+            if [[ $n -eq 1 && $pin_cpus -gt 1 ]]; then
+                cpu=$(( (r - 1) % pin_cpus ))
+                pin=(taskset -c "$cpu") where="  cpu $cpu"
+            fi
             log="$work/clamdem.$c.$n.$r.log"
-            if ! OMP_NUM_THREADS=$n "$CLAMDEM_EXE" bench --case "$c" --threads "$n" --steps "$steps" >"$log" 2>&1; then
+            if ! OMP_NUM_THREADS=$n "${pin[@]}" "$CLAMDEM_EXE" bench --case "$c" --threads "$n" --steps "$steps" >"$log" 2>&1; then
                 echo "compare_lammps.sh: clamdem bench failed:" >&2
                 cat "$log" >&2
                 exit 1
@@ -237,7 +254,7 @@ for c in $(grep -o . <<<"$cases"); do
             # Loop time of X on N procs for S steps with A atoms
             read -r w p st at < <(sed -E 's/^Loop time of ([^ ]+) on ([0-9]+) procs for ([0-9]+) steps with ([0-9]+) atoms.*/\1 \2 \3 \4/' <<<"$l")
             lwalls+=("$w")
-            [[ $repeat -gt 1 ]] && echo "  run $r: clamdem wall_s=${cwalls[-1]}  lammps loop time $w s  (load $(cut -d' ' -f1 /proc/loadavg))"
+            [[ $repeat -gt 1 ]] && echo "  run $r: clamdem wall_s=${cwalls[-1]}  lammps loop time $w s  (load $(cut -d' ' -f1 /proc/loadavg))$where"
             if [[ -z $lwall ]] || awk -v x="$w" -v y="$lwall" 'BEGIN{exit !(x < y)}'; then
                 loop=$l llog=$log lwall=$w lprocs=$p lsteps=$st latoms=$at
             fi
