@@ -231,6 +231,7 @@ int cmd_bench(int argc, char** argv)
 #endif
             dem::Simulation sim;
             build(sim, c == 'b', opt.dt);
+            sim.settings.phase_timers = true;  // a few clock reads a step (PhaseTimes)
             const auto t_setup = std::chrono::steady_clock::now();
             try {
                 sim.initialise();
@@ -245,6 +246,7 @@ int cmd_bench(int argc, char** argv)
             const std::size_t touch0 = sim.contacts_in_touch();
 
             sim.reset_wall_peaks();
+            const std::size_t builds0 = sim.list_builds();
             const auto t0 = std::chrono::steady_clock::now();
             sim.advance(opt.steps);  // as n calls of step(), to the bit
             const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -273,6 +275,11 @@ int cmd_bench(int argc, char** argv)
             if (c == 'b')
                 std::cout << "  bonds: " << sci(double(r.bonds) * r.steps / wall_s) << " bond-updates/s ("
                           << r.bonds << " bonds)\n";
+            const dem::PhaseTimes& ph = sim.phase_times();
+            std::cout << "  phases, s: first pass " << fix(ph.first_pass, 3) << ", rebuilds " << fix(ph.rebuild, 3)
+                      << " (" << sim.list_builds() - builds0 << "), pairs " << fix(ph.pairs, 3) << ", bonds "
+                      << fix(ph.bonds, 3) << ", walls and kick " << fix(ph.walls, 3) << ", tally " << fix(ph.tally, 3)
+                      << ", outside them " << fix(wall_s - ph.total(), 3) << "\n";
             std::cout << "  sanity: t = " << sci(sim.time()) << " s, contacts in touch " << touch0 << " -> "
                       << sim.contacts_in_touch() << ", max wall force " << sci(sim.wall_peaks().empty() ? 0.0 : sim.wall_peaks()[0].magnitude)
                       << " N (last step " << sci(sim.wall_loads().empty() ? 0.0 : sim.wall_loads()[0].force.norm())

@@ -89,6 +89,7 @@ int cmd_run(int argc, char** argv)
     }
     Simulation sim;
     io::RunSettings rs = io::load_case(case_file, sim);
+    sim.settings.phase_timers = true;  // summary.json: phase_times_s
     if (end_override > 0) rs.end_time = end_override;
     if (!output.empty()) rs.output_dir = output;
     if (rs.threads > 0) omp_set_num_threads(rs.threads);
@@ -220,6 +221,16 @@ int cmd_run(int argc, char** argv)
     en["fracture_J"] = e.fracture;
     j["energies_final"] = en;
     j["wall_clock_s"] = wall_s;
+    // Where the stepping time went (this invocation's steps; output is outside them).
+    const PhaseTimes& ph = sim.phase_times();
+    io::Json pt = io::Json::object();
+    pt["first_pass"] = ph.first_pass;
+    pt["rebuild"] = ph.rebuild;
+    pt["pairs"] = ph.pairs;
+    pt["bonds"] = ph.bonds;
+    pt["walls"] = ph.walls;
+    pt["tally"] = ph.tally;
+    j["phase_times_s"] = pt;
     j["threads"] = omp_get_max_threads();
     io::write_json(dir / "summary.json", j);
     std::cout << "clamdem run: done in " << hms(wall_s) << "; peak wall force " << peak_wall << " N, "

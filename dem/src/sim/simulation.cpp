@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <iostream>
@@ -140,6 +141,7 @@ void Simulation::initialise()
     compute_forces(false);
     check_finite();
     mech0_ = mechanical_energy();
+    phase_times_ = PhaseTimes{};  // the steps' phases only
 }
 
 std::size_t Simulation::create_bonds()
@@ -539,8 +541,35 @@ inline bool shares_vertex(const std::array<int, 3>& a, const std::array<int, 3>&
 
 }  // namespace
 
+namespace {
+
+// Adds the wall-clock time since the last lap to a phase's total (nothing
+// when off).
+class PhaseClock {
+public:
+    explicit PhaseClock(bool on) : on_(on), t_(on ? now() : 0.0) {}
+    void lap(double& total)
+    {
+        if (!on_) return;
+        const double t = now();
+        total += t - t_;
+        t_ = t;
+    }
+
+private:
+    static double now()
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    }
+    bool on_;
+    double t_;
+};
+
+}  // namespace
+
 void Simulation::compute_forces(bool in_step, bool defer_kick)
 {
+    PhaseClock clock(settings.phase_timers);
     // With defer_kick, the second half-kick is left to the next step's drift
     // pass (advance()); the loads are those of a kick now.
     const bool kick_now = in_step && !defer_kick;
@@ -589,6 +618,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
     }
 
     pair_forces(direct, parts);
+    clock.lap(phase_times_.pairs);
 
     bool bond_damping = false;
     for (const BondType& bt : bond_types) bond_damping = bond_damping || bt.damping_ratio > 0.0;
@@ -608,6 +638,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
                                                       bond_damping ? &bond_md_ : nullptr,
                                                       tally ? &bond_u_before_ : nullptr,
                                                       direct && bonds.size() > 0 ? &dl : nullptr);
+    clock.lap(phase_times_.bonds);
 
     const std::size_t n = p.size();
     const std::size_t npl = planes.size(), nw = npl + meshes.size();
@@ -895,11 +926,13 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
     }
     if (kick_now)
         for (long blk = 0; blk < nblocks; ++blk) work_in_ += block_work_[blk];
+    clock.lap(phase_times_.walls);
     if (tally) {
         if (defer_kick) throw StateError("Simulation: the dissipation tally needs each step's kick (internal error)");
         tally_step(in_step);
     }
     if (n_broke > 0) record_breaks();
+    clock.lap(phase_times_.tally);
 }
 
 void Simulation::pair_forces(bool direct, int parts)
@@ -1296,6 +1329,7 @@ void Simulation::reset_wall_peaks()
 
 void Simulation::step_once(bool pre_kick, bool defer_kick)
 {
+    PhaseClock clock(settings.phase_timers);
     ParticleStore& p = particles;
     const double dt = settings.time_step;
     const double h = 0.5 * dt;
@@ -1353,8 +1387,11 @@ void Simulation::step_once(bool pre_kick, bool defer_kick)
     ++step_;
     for (auto& m : meshes) m.move_to(time_);
     if (settings.form_bonds && !bonds_formed_ && time_ >= settings.bond_formation_time) create_bonds();
+    clock.lap(phase_times_.first_pass);
     if (moved_far) rebuild_lists();
-    compute_forces(true, defer_kick);
+    clock.lap(phase_times_.rebuild);
+    compute_forces(true, defer_kick);  // times its own phases
+    PhaseClock tail(settings.phase_timers);
     for (std::size_t w = 0; w < planes.size(); ++w) work -= wall_loads_[w].force.dot(planes[w].velocity) * h;
     for (std::size_t m = 0; m < meshes.size(); ++m) {
         const WallLoad& L = wall_loads_[planes.size() + m];
@@ -1364,6 +1401,7 @@ void Simulation::step_once(bool pre_kick, bool defer_kick)
         pending_work_ = work;
     else
         work_in_ += work;
+    tail.lap(phase_times_.walls);
 }
 
 void Simulation::check_finite() const

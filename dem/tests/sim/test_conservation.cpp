@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -502,6 +503,42 @@ TEST_CASE("Orientation: a free spinning sphere turns by |w| t about w; off, q is
         CHECK(on.particles.omega[i] == off.particles.omega[i]);
     }
     CHECK(on.particles.omega[0].norm() * t > 50.0);  // many turns
+}
+
+TEST_CASE("Phase timers: every phase that runs is timed, within the loop's time, and the bits do not change",
+          "[sim]")
+{
+    auto run = [](bool timers, double& loop_s) {
+        Simulation s = gas(64, 0.5, 0.5, true, 9, true);
+        s.bond_types[0].normal_strength = s.bond_types[0].shear_strength = 5e4;  // some break
+        s.settings.dissipation_tally = true;
+        s.settings.phase_timers = timers;
+        s.initialise();
+        CHECK(s.phase_times().total() == 0.0);  // initialise() is not counted
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int k = 0; k < 2000; ++k) s.step();
+        loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return s;
+    };
+    double loop_on = 0, loop_off = 0;
+    const Simulation on = run(true, loop_on), off = run(false, loop_off);
+    const PhaseTimes& t = on.phase_times();
+    CHECK(t.first_pass > 0.0);
+    CHECK(t.rebuild >= 0.0);
+    CHECK(t.pairs > 0.0);
+    CHECK(t.bonds > 0.0);
+    CHECK(t.walls > 0.0);
+    CHECK(t.tally > 0.0);
+    // Laps of one clock: they cannot add up to more than the loop, and only
+    // call overheads lie between them.
+    CHECK(t.total() <= loop_on);
+    CHECK(t.total() > 0.5 * loop_on);
+    CHECK(off.phase_times().total() == 0.0);
+    CHECK(on.break_events().size() > 0);
+    bool same = on.break_events().size() == off.break_events().size();
+    for (std::size_t i = 0; i < on.particles.size(); ++i)
+        same = same && on.particles.x[i] == off.particles.x[i] && on.particles.v[i] == off.particles.v[i];
+    CHECK(same);
 }
 
 TEST_CASE("Input guards: time step, radius, NaN, missing interaction", "[sim]")

@@ -111,8 +111,24 @@ struct SimulationSettings {
     /// value), which saves about 4 % of the step time of `clamdem bench`
     /// (a); switch it on for code of your own that reads particles.q.
     bool orientation = false;
+    /// Time the phases of each step (Simulation::phase_times(); a few clock
+    /// reads a step). `clamdem bench` and `clamdem run` switch it on.
+    bool phase_timers = false;
     bool form_bonds = false;         ///< create bonds at bond_formation_time
     double bond_formation_time = 0;  ///< s
+};
+
+/// Wall-clock seconds spent in each phase of the force evaluations and steps,
+/// summed while settings.phase_timers is on (Simulation::phase_times()).
+/// For finding where a run's time goes; the results do not depend on it.
+struct PhaseTimes {
+    double first_pass = 0;  ///< half-kick, drift, rotation, loads started (drift_block.hpp)
+    double rebuild = 0;     ///< neighbour-list and mesh-candidate rebuilds
+    double pairs = 0;       ///< particle-particle contacts (pack, kernel, commit, waiting loads; bond index and thread parts when they change)
+    double bonds = 0;       ///< parallel bonds (update_parallel_bonds)
+    double walls = 0;       ///< walls, the second half-kick, wall loads and peaks
+    double tally = 0;       ///< the dissipation tally and break records
+    double total() const { return first_pass + rebuild + pairs + bonds + walls + tally; }
 };
 
 struct TimeStepLimit {
@@ -219,6 +235,10 @@ public:
     /// How often the neighbour lists have been built (initialise() and each
     /// Verlet rebuild), for tests and diagnostics.
     std::size_t list_builds() const { return list_builds_; }
+    /// Time spent per phase since initialise() or reset_phase_times(), with
+    /// settings.phase_timers on (else all zero).
+    const PhaseTimes& phase_times() const { return phase_times_; }
+    void reset_phase_times() { phase_times_ = PhaseTimes{}; }
     /// Bond type index for a material pair, -1 when the pair does not bond.
     int bond_type_of(int mat_a, int mat_b) const;
 
@@ -311,6 +331,7 @@ private:
     };
     std::vector<MeshCandidate> cand_old_, cand_now_;  // rebuild_lists()' buffers
     std::size_t list_builds_ = 0;                      // rebuild_lists() calls
+    PhaseTimes phase_times_;
     std::vector<double> mesh_extent_;  // max vertex distance from the centre (rigid: constant)
     double mesh_time_at_build_ = 0;
     // Wall loads and external work, summed per fixed block of particles and
