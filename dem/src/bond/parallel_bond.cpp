@@ -266,7 +266,7 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
                     bonds.torque_a[k] = Vec3(s.ta[0][j], s.ta[1][j], s.ta[2][j]);
                     bonds.torque_b[k] = Vec3(s.tb[0][j], s.tb[1][j], s.tb[2][j]);
                 }
-            } else if (shared) {
+            } else if (shared && !(direct->last_shared && k0 > direct->last_shared[part])) {
                 add_block_loads<true>(s, m, &bonds.a[k0], &bonds.b[k0], add_force, add_torque, direct->owner, part, wait,
                                       n_wait);
             } else {

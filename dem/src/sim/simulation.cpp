@@ -633,6 +633,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
     dl.owner = bond_owner_.data();
     dl.parts = parts;
     dl.deferred = deferred_.data();
+    dl.last_shared = parts > 1 ? bond_last_shared_.data() : nullptr;
     const std::size_t n_broke = update_parallel_bonds(bonds, p, bond_types, dt, settings.bond_options,
                                                       bond_damping ? &bond_fd_ : nullptr,
                                                       bond_damping ? &bond_md_ : nullptr,
@@ -1075,8 +1076,11 @@ void Simulation::pair_forces(bool direct, int parts)
             }
             m = 0;
         };
+        // A block after the part's last pair with a particle of an earlier
+        // part needs no owner tests (the same operations: every term is the
+        // part's own).
         auto flush = [&]() {
-            if (parts > 1)
+            if (parts > 1 && (!direct || b.pair[0] <= pair_last_shared_[part]))
                 flush_as(std::true_type{});
             else
                 flush_as(std::false_type{});
@@ -1156,17 +1160,22 @@ void Simulation::update_owners(int parts)
         ++terms;
     };
     const long np = static_cast<long>(pairs_.size());
+    pair_last_shared_.assign(parts, -1);
     for (int part = 0; part < parts; ++part)
         for (long k = np * part / parts; k < np * (part + 1) / parts; ++k) {
             own(pair_owner_, pair_wait, pairs_[k].i, part);
             own(pair_owner_, pair_wait, pairs_[k].j, part);
+            if (pair_owner_[pairs_[k].i] != part || pair_owner_[pairs_[k].j] != part) pair_last_shared_[part] = k;
         }
+    bond_last_shared_.assign(parts, -1);
     for (int part = 0; part < parts; ++part) {
         std::size_t first, last;
         bond_part_range(bonds.size(), parts, part, first, last);
         for (std::size_t k = first; k < last; ++k) {
             own(bond_owner_, bond_wait, bonds.a[k], part);
             own(bond_owner_, bond_wait, bonds.b[k], part);
+            if (bond_owner_[bonds.a[k]] != part || bond_owner_[bonds.b[k]] != part)
+                bond_last_shared_[part] = static_cast<long>(k);
         }
     }
     for (int part = 0; part < parts; ++part)

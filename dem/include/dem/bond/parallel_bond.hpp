@@ -88,6 +88,10 @@ struct DirectLoads {
     /// `parts` buffers (scratch), each with room for every term of its part
     /// that may wait (no allocation, and no call, in the loop).
     std::vector<DeferredLoad>* deferred = nullptr;
+    /// Optional, per part: its last bond with a particle that an earlier part
+    /// owns (-1: none). The blocks after it skip the owner tests (the same
+    /// operations); null: every block tests.
+    const long* last_shared = nullptr;
 };
 /// Adds the waiting terms of parts 1 .. parts-1 (count[part] each), part by
 /// part and in order, onto force and torque: the end of a DirectLoads phase.

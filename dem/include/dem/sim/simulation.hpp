@@ -343,6 +343,9 @@ private:
     double pending_work_ = 0;           // a step's work whose kick is deferred
     bool no_ext_loads_ = false;         // in advance(): f_ext and t_ext are all +0.0
     std::vector<long> owner_wait_;      // update_owners(): waiting terms per part, pairs then bonds
+    // Per part, its last pair and its last bond with a particle that an
+    // earlier part owns (-1: none); the blocks after them skip the owner tests.
+    std::vector<long> pair_last_shared_, bond_last_shared_;
     std::uint64_t indexed_edits_ = 0;   // bonds.edits after the last index_bonds()
     std::vector<WallPeak> wall_peaks_;
     std::vector<WallLoad> wall_loads_;
