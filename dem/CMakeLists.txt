@@ -30,12 +30,7 @@ target_compile_options(clamdem PRIVATE ${CLAMDEM_WARNINGS})
 # between code paths, no fast-math.
 target_compile_options(clamdem PUBLIC -ffp-contract=off)
 # No errno from sqrt: it changes no value (IEEE results are the same), and a
-# sqrt that may set errno is a branch, which keeps a loop scalar. The
-# floating-point exception semantics stay (-ftrapping-math, GCC's default):
-# OpenFOAM runs with invalid operations, division by zero and overflow
-# trapped (sigFpe), so the kernels' selects give every discarded arm a safe
-# operand, and the compiler must not drop those guards. The kernels
-# vectorise as well with it.
+# sqrt that may set errno is a branch, which keeps a loop scalar.
 target_compile_options(clamdem PRIVATE -fno-math-errno)
 # The vector passes of the bond kernel (src/bond/bond_block.cpp), of the
 # contact kernel (src/contact/contact_block.cpp) and of the first half-step
@@ -45,11 +40,30 @@ target_compile_options(clamdem PRIVATE -fno-math-errno)
 # generic build; elsewhere -march=native would let Eigen's own packet code
 # (3x3 products, the study's dense algebra) use FMA and change bits, and an
 # inline function compiled both ways could be merged by the linker.
+#
+# Their loops are branch free in the source: every arm of a select is a value
+# computed on every lane, with an operand that cannot raise (OpenFOAM traps
+# invalid operations, division by zero and overflow: sigFpe). Three of GCC's
+# passes undo that: partial redundancy elimination, code sinking and jump
+# threading move operations into the arms of the selects, and a branch with
+# a floating-point operation in it "could trap", so the loop stays scalar.
+# AVX-512's masked operations hid this; on AVX2 the contact kernel, the bond
+# history's rotation and the kicks ran scalar (session 11: (a) 2.1x slower).
+# Those passes are off in these files, so the loops vectorise on any vector
+# width. They change no value (the same operations, -ftrapping-math kept);
+# -fno-trapping-math would also vectorise them, but lets GCC compute
+# operations that the source guards, and raise flags that OpenFOAM traps (the
+# test "The force kernels raise no floating-point exception" fails with it).
+set(CLAMDEM_KERNEL_FILES src/bond/bond_block.cpp src/contact/contact_block.cpp src/sim/drift_block.cpp)
+set(CLAMDEM_KERNEL_OPTIONS "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND CLAMDEM_KERNEL_OPTIONS -fno-tree-pre -fno-tree-sink -fno-thread-jumps)
+endif()
 option(CLAMDEM_NATIVE "Compile the vector passes of the bond, contact and drift kernels for the build machine's CPU (-march=native)" ON)
 if(CLAMDEM_NATIVE)
-    set_source_files_properties(src/bond/bond_block.cpp src/contact/contact_block.cpp src/sim/drift_block.cpp
-                                PROPERTIES COMPILE_OPTIONS -march=native)
+    list(APPEND CLAMDEM_KERNEL_OPTIONS -march=native)
 endif()
+set_source_files_properties(${CLAMDEM_KERNEL_FILES} PROPERTIES COMPILE_OPTIONS "${CLAMDEM_KERNEL_OPTIONS}")
 # Calls inside the shared library bind locally (no PLT), so the force kernels
 # inline across functions.
 target_compile_options(clamdem PRIVATE -fno-semantic-interposition)
@@ -93,4 +107,17 @@ if(CLAMDEM_TESTS)
         set_tests_properties(dem.hiddenEffects.${c} PROPERTIES FIXTURES_REQUIRED hidden_effects TIMEOUT 1200 COST 500)
     endforeach()
     set_tests_properties(dem.hiddenEffects.orientation_scatter PROPERTIES COST 900 TIMEOUT 2400)
+    # The force kernels' marked loops vectorise with the flags they are built
+    # with (GCC's own report; see CLAMDEM_KERNEL_OPTIONS above). An optimised
+    # build only: at -O0 nothing vectorises.
+    string(TOUPPER "${CMAKE_BUILD_TYPE}" CLAMDEM_BT)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CLAMDEM_BT MATCHES "^(RELEASE|RELWITHDEBINFO)$")
+        string(JOIN " " CLAMDEM_KERNEL_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CLAMDEM_BT}} -std=c++17 -fPIC
+               -ffp-contract=off -fno-math-errno ${OpenMP_CXX_FLAGS} ${CLAMDEM_KERNEL_OPTIONS}
+               -I${CMAKE_CURRENT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR})
+        list(TRANSFORM CLAMDEM_KERNEL_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE CLAMDEM_KERNEL_PATHS)
+        add_test(NAME dem.kernelsVectorise
+                 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_vectorised.sh ${CMAKE_CXX_COMPILER}
+                         "${CLAMDEM_KERNEL_FLAGS}" ${CLAMDEM_KERNEL_PATHS})
+    endif()
 endif()

@@ -54,7 +54,7 @@ void carry_history(BondBlock& s, int m, const HistoryColumns& h, double dt)
     const double* const npx = h.n_prev[0];
     const double* const npy = h.n_prev[1];
     const double* const npz = h.n_prev[2];
-#pragma omp simd
+#pragma omp simd  // [vectorised]: tests/check_vectorised.sh
     for (int j = 0; j < m; ++j) {
         const double dx = s.d[0][j], dy = s.d[1][j], dz = s.d[2][j];
         const double L = std::sqrt(dot(dx, dy, dz, dx, dy, dz));
@@ -112,7 +112,7 @@ void increment_and_load_t(BondBlock& s, int m, const HistoryColumns& h, const do
 {
     const double* const Fn0 = h.Fn;
     const double* const Mt0 = h.Mt;
-#pragma omp simd
+#pragma omp simd  // [vectorised]: tests/check_vectorised.sh
     for (int j = 0; j < m; ++j) {
         const double nx = s.n[0][j], ny = s.n[1][j], nz = s.n[2][j];
         const double ct = s.ct[j], st = s.st[j];

@@ -13,7 +13,7 @@ namespace {
 template <bool detail>
 void block_pass(PairBlock& b, int m, double dt, const double* coeffs)
 {
-#pragma omp simd
+#pragma omp simd  // [vectorised]: tests/check_vectorised.sh
     for (int q = 0; q < m; ++q) {
         const int c0 = kCoeffs * b.cc[q];
         const double k_n = coeffs[c0], s_n = coeffs[c0 + 1], s_t = coeffs[c0 + 2], c_n = coeffs[c0 + 3],
@@ -50,10 +50,15 @@ void block_pass(PairBlock& b, int m, double dt, const double* coeffs)
         const bool turn = xn != 0.0, scale = turn & (new2 > 0.0);
         // The arms of each select are computed on every lane, so each must be
         // finite there: OpenFOAM traps invalid operations and division by 0.
+        // They are named values, computed before the select: an arm written
+        // as an expression is evaluated only when taken (C++), and that
+        // branch, with a floating-point operation in it, keeps the loop
+        // scalar unless the vectors have masks (AVX-512).
         const double g = std::sqrt(len2 / (scale ? new2 : 1.0));
-        xx = scale ? px * g : (turn ? px : xx);
-        xy = scale ? py * g : (turn ? py : xy);
-        xz = scale ? pz * g : (turn ? pz : xz);
+        const double gx = px * g, gy = py * g, gz = pz * g;
+        xx = scale ? gx : (turn ? px : xx);
+        xy = scale ? gy : (turn ? py : xy);
+        xz = scale ? gz : (turn ? pz : xz);
         xx += vtx * dt;
         xy += vty * dt;
         xz += vtz * dt;

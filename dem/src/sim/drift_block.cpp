@@ -63,14 +63,17 @@ inline __attribute__((always_inline)) void half_kick(Col3& V, Col3& W, const Col
                                                      const Col3& TE, const double* on, double* work, int m,
                                                      const double* IM, const double* II, double h)
 {
-#pragma omp simd
+#pragma omp simd  // [vectorised]: tests/check_vectorised.sh
     for (int q = 0; q < m; ++q) {
         const bool kick = on[q] != 0.0;
         const double sv = h * IM[q], sw = h * II[q];
         double v[3], w[3];
         for (int e = 0; e < 3; ++e) {
-            v[e] = kick ? V[e][q] + sv * F[e][q] : V[e][q];
-            w[e] = kick ? W[e][q] + sw * T[e][q] : W[e][q];
+            // Both arms are values computed on every lane (kernel rule, see
+            // contact_block.cpp): an arm that is an expression is a branch.
+            const double vk = V[e][q] + sv * F[e][q], wk = W[e][q] + sw * T[e][q];
+            v[e] = kick ? vk : V[e][q];
+            w[e] = kick ? wk : W[e][q];
             V[e][q] = v[e];
             W[e][q] = w[e];
         }
@@ -86,7 +89,7 @@ template <bool Turn>
 void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt, double h)
 {
     half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.free, s.work, m, IM, II, h);
-#pragma omp simd
+#pragma omp simd  // [vectorised]: tests/check_vectorised.sh
     for (int q = 0; q < m; ++q) {
         const bool free = s.free[q] != 0.0;
         for (int e = 0; e < 3; ++e) s.x[e][q] += dt * s.v[e][q];
@@ -96,7 +99,7 @@ void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt
             // The series only where it is used (free particles, small turns),
             // so that no discarded lane can overflow: OpenFOAM traps it.
             double c, sc;
-            cos_sinc_series(free && x2 < 1e-4 ? x2 : 0.0, c, sc);
+            cos_sinc_series(free & (x2 < 1e-4) ? x2 : 0.0, c, sc);
             s.c[q] = c;
             s.sc[q] = sc;
         }
@@ -106,7 +109,7 @@ void kick_drift(Scratch& s, int m, const double* IM, const double* II, double dt
 // Pass 2: the rotation, q <- dq q (Eigen's SSE2 product), renormalised.
 void rotate(Scratch& s, int m, double h)
 {
-#pragma omp simd
+#pragma omp simd  // [vectorised]: tests/check_vectorised.sh
     for (int q = 0; q < m; ++q) {
         const bool turn = s.x2[q] > 0.0;
         const double f = s.sc[q] * h;
@@ -117,10 +120,11 @@ void rotate(Scratch& s, int m, double h)
         const double rz = (aw * bz - ay * bx) + (az * bw + ax * by);
         const double rw = (aw * bw - ay * by) - (az * bz + ax * bx);
         const double g = 1.5 - 0.5 * ((rx * rx + rz * rz) + (ry * ry + rw * rw));
-        s.q[0][q] = turn ? rx * g : bx;
-        s.q[1][q] = turn ? ry * g : by;
-        s.q[2][q] = turn ? rz * g : bz;
-        s.q[3][q] = turn ? rw * g : bw;
+        const double gx = rx * g, gy = ry * g, gz = rz * g, gw = rw * g;
+        s.q[0][q] = turn ? gx : bx;
+        s.q[1][q] = turn ? gy : by;
+        s.q[2][q] = turn ? gz : bz;
+        s.q[3][q] = turn ? gw : bw;
     }
 }
 
