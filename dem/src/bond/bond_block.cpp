@@ -97,7 +97,11 @@ void carry_history(BondBlock& s, int m, const HistoryColumns& h, double dt)
         s.twist[j] = x;
         cos_sin_series(x, s.ct[j], s.st[j]);
     }
-    for (int j = 0; j < m; ++j)
+    // libm for the rare large twists: a vector test of the block first.
+    int big = 0;
+#pragma omp simd reduction(| : big)
+    for (int j = 0; j < m; ++j) big |= !(s.twist[j] * s.twist[j] < 1e-4);
+    for (int j = 0; big && j < m; ++j)
         if (!(s.twist[j] * s.twist[j] < 1e-4)) {
             s.ct[j] = std::cos(s.twist[j]);
             s.st[j] = std::sin(s.twist[j]);
