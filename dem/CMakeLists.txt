@@ -48,7 +48,8 @@ target_compile_options(clamdem PRIVATE -fno-math-errno)
 # threading move operations into the arms of the selects, and a branch with
 # a floating-point operation in it "could trap", so the loop stays scalar.
 # AVX-512's masked operations hid this; on AVX2 the contact kernel, the bond
-# history's rotation and the kicks ran scalar (session 11: (a) 2.1x slower).
+# history's rotation and the kicks ran scalar (session 11, Zen 3: (a) and (b)
+# 1.75-1.8x slower than vectorised).
 # Those passes are off in these files, so the loops vectorise on any vector
 # width. They change no value (the same operations, -ftrapping-math kept);
 # -fno-trapping-math would also vectorise them, but lets GCC compute
