@@ -28,10 +28,12 @@ target_link_libraries(clamdem PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
 target_compile_options(clamdem PRIVATE ${CLAMDEM_WARNINGS})
 # Bit-reproducible physics: no fused multiply-add contraction differences
 # between code paths, no fast-math.
-target_compile_options(clamdem PUBLIC -ffp-contract=off)
+set(CLAMDEM_FP_OPTIONS -ffp-contract=off)
+target_compile_options(clamdem PUBLIC ${CLAMDEM_FP_OPTIONS})
 # No errno from sqrt: it changes no value (IEEE results are the same), and a
 # sqrt that may set errno is a branch, which keeps a loop scalar.
-target_compile_options(clamdem PRIVATE -fno-math-errno)
+set(CLAMDEM_MATH_OPTIONS -fno-math-errno)
+target_compile_options(clamdem PRIVATE ${CLAMDEM_MATH_OPTIONS})
 # The vector passes of the bond kernel (src/bond/bond_block.cpp), of the
 # contact kernel (src/contact/contact_block.cpp) and of the first half-step
 # (src/sim/drift_block.cpp) use the widest vectors of the
@@ -109,12 +111,13 @@ if(CLAMDEM_TESTS)
     endforeach()
     set_tests_properties(dem.hiddenEffects.orientation_scatter PROPERTIES COST 900 TIMEOUT 2400)
     # The force kernels' marked loops vectorise with the flags they are built
-    # with (GCC's own report; see CLAMDEM_KERNEL_OPTIONS above). An optimised
-    # build only: at -O0 nothing vectorises.
+    # with (GCC's own report; see CLAMDEM_KERNEL_OPTIONS above: the same
+    # variables as the library's). An optimised build only: at -O0 nothing
+    # vectorises.
     string(TOUPPER "${CMAKE_BUILD_TYPE}" CLAMDEM_BT)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CLAMDEM_BT MATCHES "^(RELEASE|RELWITHDEBINFO)$")
         string(JOIN " " CLAMDEM_KERNEL_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CLAMDEM_BT}} -std=c++17 -fPIC
-               -ffp-contract=off -fno-math-errno ${OpenMP_CXX_FLAGS} ${CLAMDEM_KERNEL_OPTIONS}
+               ${CLAMDEM_FP_OPTIONS} ${CLAMDEM_MATH_OPTIONS} ${OpenMP_CXX_FLAGS} ${CLAMDEM_KERNEL_OPTIONS}
                -I${CMAKE_CURRENT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR})
         list(TRANSFORM CLAMDEM_KERNEL_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE CLAMDEM_KERNEL_PATHS)
         add_test(NAME dem.kernelsVectorise
