@@ -44,7 +44,10 @@
 //                                   reference_rate: 1 (1/s): strengths x (1 + C ln(max(1,
 //                                   |v_n|/L / reference_rate))); see bond/strength_scatter.hpp
 //                                   and bond/rate_strength.hpp
-//   output: {directory: results, vtk_interval: 5e-5 (0: off)}
+//   output: {directory: results, vtk_interval: 5e-5 (0: off),
+//            energy_tally: true}   false: no dissipation tally (energy_J.tally and
+//                                   budget_error_relative left out of summary.json;
+//                                   about 10 % faster, every other result the same)
 //   threads: 0
 // Command-line overrides: --output DIR --height H --orientation O --seed S.
 // Writes: drop.yaml, case.yaml + particles.csv (the generated DEM case),
@@ -144,9 +147,10 @@ DropInput read_input(const std::filesystem::path& file)
     }
     {
         const io::YamlNode o = top.section("output");
-        o.keys({"directory", "vtk_interval"});
+        o.keys({"directory", "vtk_interval", "energy_tally"});
         in.out_dir = base / o.get_str("directory", "results");
         in.vtk_interval = o.get("vtk_interval", 5e-5, 0, 10);
+        s.energy_tally = o.get_bool("energy_tally", s.energy_tally);
     }
     in.threads = static_cast<int>(top.get_int("threads", 0, 0, 1024));
     in.resolved = top.emit();
@@ -371,15 +375,16 @@ int cmd_drop(int argc, char** argv)
     j["energy_J"]["contact_elastic_after"] = a.contact_elastic;
     j["energy_J"]["gravity_work"] = b.gravity_potential - a.gravity_potential;
     j["energy_J"]["dissipated"] = a.dissipated;  // the balance residual
-    // The engine's independent tally (simulation.hpp), over the drop:
-    j["energy_J"]["tally"]["normal_damping"] = a.dissipated_normal - b.dissipated_normal;
-    j["energy_J"]["tally"]["tangential_damping"] = a.dissipated_tangential - b.dissipated_tangential;
-    j["energy_J"]["tally"]["friction"] = a.dissipated_friction - b.dissipated_friction;
-    j["energy_J"]["tally"]["rolling"] = a.dissipated_rolling - b.dissipated_rolling;
-    j["energy_J"]["tally"]["bond_damping"] = a.dissipated_bond - b.dissipated_bond;
-    j["energy_J"]["tally"]["fracture"] = a.fracture - b.fracture;
-    j["energy_J"]["tally"]["total"] = a.dissipated_tally() - b.dissipated_tally();
-    {
+    j["energy_J"]["tally_on"] = s.energy_tally;
+    if (s.energy_tally) {  // the engine's independent tally (simulation.hpp), over the drop
+        auto& t = j["energy_J"]["tally"];
+        t["normal_damping"] = a.dissipated_normal - b.dissipated_normal;
+        t["tangential_damping"] = a.dissipated_tangential - b.dissipated_tangential;
+        t["friction"] = a.dissipated_friction - b.dissipated_friction;
+        t["rolling"] = a.dissipated_rolling - b.dissipated_rolling;
+        t["bond_damping"] = a.dissipated_bond - b.dissipated_bond;
+        t["fracture"] = a.fracture - b.fracture;
+        t["total"] = a.dissipated_tally() - b.dissipated_tally();
         const double e_in = b.kinetic_translational + b.kinetic_rotational + b.gravity_potential - a.gravity_potential;
         const double out = a.kinetic_translational + a.kinetic_rotational + a.bond_elastic + a.contact_elastic
                            - b.bond_elastic - b.contact_elastic + a.dissipated_tally() - b.dissipated_tally();

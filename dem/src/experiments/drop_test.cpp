@@ -252,8 +252,10 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
     };
     r.v_before = com_vz();
     // The energy budget of the report needs the tally (the clam is released
-    // above the plate, so nothing is dissipated before this).
-    sim.settings.dissipation_tally = true;
+    // above the plate, so nothing is dissipated before this). It costs about
+    // a tenth of the run and changes nothing else, so studies that do not
+    // report it switch it off (output.energy_tally: false).
+    sim.settings.dissipation_tally = s.energy_tally;
     r.energy_before = sim.energies();
     const double dt = sim.settings.time_step;
     // Compliant plate: its contact half-kicks bracket each particle step, and

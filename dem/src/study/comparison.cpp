@@ -255,7 +255,9 @@ std::vector<std::vector<Observables>> predict(const ComparisonModel& m, const st
                     e->edit_drop(d, physics, on[e->name], rest % e->population);
                     rest /= e->population;
                 }
+                // No frames, no dissipation tally: the comparison reads neither.
                 d["output"]["vtk_interval"] = 0;
+                d["output"]["energy_tally"] = false;
                 YAML::Emitter em;
                 em << d;
                 Job j;

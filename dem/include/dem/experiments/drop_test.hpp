@@ -50,6 +50,10 @@
 ///               its bond centres; default 3 mm, 2.5 shell diameters).
 ///               A single broken bond is damage, not a fracture.
 /// The measured force comes from the measurement chain (measurement_chain.hpp).
+/// Energies: before and after the run (Simulation::energies); with
+/// `energy_tally` (the default) the engine also sums the work of each
+/// dissipation mechanism (settings.dissipation_tally, simulation.hpp), which
+/// takes about a tenth of the run and changes no other result.
 #include "dem/clam/model.hpp"
 #include "dem/experiments/air_drag.hpp"
 #include "dem/experiments/measurement_chain.hpp"
@@ -81,6 +85,7 @@ struct DropSettings {
     double tilt_angle = 0;             ///< tilt.angle, degrees, [0, 90]
     double tilt_azimuth = 0;           ///< tilt.azimuth, degrees, [0, 360)
     MeasurementChain chain;
+    bool energy_tally = true;          ///< output.energy_tally: the dissipation tally (below)
 };
 
 /// Rotation of the model for an orientation name; InputError lists the names.
