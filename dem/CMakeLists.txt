@@ -57,16 +57,22 @@ target_compile_options(clamdem PRIVATE ${CLAMDEM_MATH_OPTIONS})
 # -fno-trapping-math would also vectorise them, but lets GCC compute
 # operations that the source guards, and raise flags that OpenFOAM traps (the
 # test "The force kernels raise no floating-point exception" fails with it).
+# The rolling law's block form (constant_directional_torque.cpp) is written
+# the same way and gets the same three options, but not -march=native: it
+# includes Eigen.
 set(CLAMDEM_KERNEL_FILES src/bond/bond_block.cpp src/contact/contact_block.cpp src/sim/drift_block.cpp)
-set(CLAMDEM_KERNEL_OPTIONS "")
+set(CLAMDEM_SELECT_FILES src/contact/rolling/constant_directional_torque.cpp)
+set(CLAMDEM_SELECT_OPTIONS "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    list(APPEND CLAMDEM_KERNEL_OPTIONS -fno-tree-pre -fno-tree-sink -fno-thread-jumps)
+    set(CLAMDEM_SELECT_OPTIONS -fno-tree-pre -fno-tree-sink -fno-thread-jumps)
 endif()
+set(CLAMDEM_KERNEL_OPTIONS ${CLAMDEM_SELECT_OPTIONS})
 option(CLAMDEM_NATIVE "Compile the vector passes of the bond, contact and drift kernels for the build machine's CPU (-march=native)" ON)
 if(CLAMDEM_NATIVE)
     list(APPEND CLAMDEM_KERNEL_OPTIONS -march=native)
 endif()
 set_source_files_properties(${CLAMDEM_KERNEL_FILES} PROPERTIES COMPILE_OPTIONS "${CLAMDEM_KERNEL_OPTIONS}")
+set_source_files_properties(${CLAMDEM_SELECT_FILES} PROPERTIES COMPILE_OPTIONS "${CLAMDEM_SELECT_OPTIONS}")
 # Calls inside the shared library bind locally (no PLT), so the force kernels
 # inline across functions.
 target_compile_options(clamdem PRIVATE -fno-semantic-interposition)
@@ -110,18 +116,24 @@ if(CLAMDEM_TESTS)
         set_tests_properties(dem.hiddenEffects.${c} PROPERTIES FIXTURES_REQUIRED hidden_effects TIMEOUT 1200 COST 500)
     endforeach()
     set_tests_properties(dem.hiddenEffects.orientation_scatter PROPERTIES COST 900 TIMEOUT 2400)
-    # The force kernels' marked loops vectorise with the flags they are built
-    # with (GCC's own report; see CLAMDEM_KERNEL_OPTIONS above: the same
-    # variables as the library's). An optimised build only: at -O0 nothing
+    # The force kernels' and the rolling law's marked loops vectorise with the
+    # flags they are built with (GCC's own report; see CLAMDEM_KERNEL_OPTIONS
+    # and CLAMDEM_SELECT_OPTIONS above: the same variables as the library's). An optimised build only: at -O0 nothing
     # vectorises.
     string(TOUPPER "${CMAKE_BUILD_TYPE}" CLAMDEM_BT)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CLAMDEM_BT MATCHES "^(RELEASE|RELWITHDEBINFO)$")
-        string(JOIN " " CLAMDEM_KERNEL_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CLAMDEM_BT}} -std=c++17 -fPIC
-               ${CLAMDEM_FP_OPTIONS} ${CLAMDEM_MATH_OPTIONS} ${OpenMP_CXX_FLAGS} ${CLAMDEM_KERNEL_OPTIONS}
+        string(JOIN " " CLAMDEM_BASE_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CLAMDEM_BT}} -std=c++17 -fPIC
+               ${CLAMDEM_FP_OPTIONS} ${CLAMDEM_MATH_OPTIONS} ${OpenMP_CXX_FLAGS}
                -I${CMAKE_CURRENT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR})
+        get_target_property(CLAMDEM_EIGEN_INC Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+        list(TRANSFORM CLAMDEM_EIGEN_INC PREPEND -isystem OUTPUT_VARIABLE CLAMDEM_EIGEN_FLAGS)
+        string(JOIN " " CLAMDEM_KERNEL_FLAGS ${CLAMDEM_BASE_FLAGS} ${CLAMDEM_KERNEL_OPTIONS})
+        string(JOIN " " CLAMDEM_SELECT_FLAGS ${CLAMDEM_BASE_FLAGS} ${CLAMDEM_EIGEN_FLAGS} ${CLAMDEM_SELECT_OPTIONS})
         list(TRANSFORM CLAMDEM_KERNEL_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE CLAMDEM_KERNEL_PATHS)
+        list(TRANSFORM CLAMDEM_SELECT_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE CLAMDEM_SELECT_PATHS)
         add_test(NAME dem.kernelsVectorise
                  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_vectorised.sh ${CMAKE_CXX_COMPILER}
-                         "${CLAMDEM_KERNEL_FLAGS}" ${CLAMDEM_KERNEL_PATHS})
+                         "${CLAMDEM_KERNEL_FLAGS}" ${CLAMDEM_KERNEL_PATHS}
+                         --flags "${CLAMDEM_SELECT_FLAGS}" ${CLAMDEM_SELECT_PATHS})
     endif()
 endif()

@@ -1,8 +1,9 @@
 #!/bin/sh
-# check_vectorised.sh CXX FLAGS SOURCE...
+# check_vectorised.sh CXX FLAGS SOURCE... [--flags FLAGS SOURCE...]...
 #
 # Every loop of SOURCE whose `#pragma omp simd` line carries the marker
-# "[vectorised]" must be vectorised by CXX (GCC) with FLAGS, in every
+# "[vectorised]" must be vectorised by CXX (GCC) with FLAGS (the last
+# `--flags FLAGS` before it, or the first FLAGS), in every
 # instantiation: GCC must report "loop vectorized" for the loop's line and
 # never "couldn't vectorize loop". Those loops are the force kernels' vector
 # passes (dem/CMakeLists.txt explains the flags that keep them branch free);
@@ -15,7 +16,17 @@ tmp=$(mktemp -d) || exit 2
 trap 'rm -rf "$tmp"' EXIT
 status=0
 checked=0
+files=0
 for src in "$@"; do
+    if [ "$src" = --flags ]; then
+        take_flags=1
+        continue
+    elif [ "${take_flags:-0}" = 1 ]; then
+        flags=$src
+        take_flags=0
+        continue
+    fi
+    files=$((files + 1))
     # shellcheck disable=SC2086  # FLAGS is a list
     if ! "$cxx" $flags -fopt-info-vec-all -c "$src" -o "$tmp/x.o" > "$tmp/report" 2>&1; then
         echo "${0##*/}: $src does not compile with: $cxx $flags" >&2
@@ -38,8 +49,8 @@ for src in "$@"; do
         fi
     done
 done
-if [ "$checked" -eq 0 ]; then
-    echo "${0##*/}: no [vectorised] loop found in $*" >&2
+if [ "$checked" -eq 0 ] || [ "$files" -eq 0 ]; then
+    echo "${0##*/}: no [vectorised] loop found in the $files files" >&2
     exit 1
 fi
 exit $status

@@ -59,14 +59,52 @@ double gamma_n_for_restitution(double e)
     if (!(e > 0.0 && e <= 1.0))
         throw InputError("restitution " + std::to_string(e) + " is outside the accepted range (0, 1]");
     if (e == 1.0) return 0.0;
-    double lo = 0.0, hi = 1.0;
-    while (restitution_of_gamma(hi) > e) {
+    // The result is that of bisection on [0, hi] (hi: the first power of two
+    // with r(hi) <= e) to a width of 1e-10 hi, which takes about 34 solves
+    // of the scaled equation. r decreases with gamma, so a bisection step at
+    // `mid` is decided, without a solve, by any solved point: r(mid) > e if
+    // mid <= A (the largest gamma solved with r > e), r(mid) <= e if mid >= B
+    // (the smallest with r <= e). Regula falsi (Illinois) first narrows
+    // [A, B] to 1e-11 hi in a few solves; the bisection then solves only the
+    // midpoints inside [A, B], so it takes the same steps and gives the same
+    // bits. (r is monotone to the last bit near the root: checked at steps of
+    // 1e-13 gamma, and against plain bisection in tests/contact.)
+    double A = 0.0, B = 0.0, fA = 1.0 - e, fB = 0.0;  // r(0) = 1 (undamped), not solved
+    bool have_B = false;
+    auto solve = [&](double g) {
+        const double f = restitution_of_gamma(g) - e;
+        if (f > 0.0 && g > A) {
+            A = g;
+            fA = f;
+        } else if (f <= 0.0 && (!have_B || g < B)) {
+            B = g;
+            fB = f;
+            have_B = true;
+        }
+        return f > 0.0;
+    };
+    double hi = 1.0;
+    while (solve(hi)) {
         hi *= 2.0;
         if (hi > 1e4) throw InputError("restitution " + std::to_string(e) + " is too small to reach with viscous damping");
     }
+    int side = 0;
+    for (int it = 0; it < 40 && B - A > 1e-11 * hi; ++it) {
+        double g = (A * fB - B * fA) / (fB - fA);
+        if (!(g > A && g < B)) g = 0.5 * (A + B);
+        if (solve(g)) {
+            if (side > 0) fB *= 0.5;
+            side = 1;
+        } else {
+            if (side < 0) fA *= 0.5;
+            side = -1;
+        }
+    }
+    double lo = 0.0;
     for (int it = 0; it < 60 && hi - lo > 1e-10 * hi; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (restitution_of_gamma(mid) > e ? lo : hi) = mid;
+        const bool above = mid <= A || (mid < B && solve(mid));
+        (above ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
 }

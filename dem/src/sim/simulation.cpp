@@ -963,6 +963,12 @@ void Simulation::pair_forces(bool direct, int parts)
 #pragma omp parallel if (!direct || parts > 1)
     {
         ck::PairBlock b;
+        RollingBlock rb;
+        static_assert(RollingBlock::kSize >= ck::kBlock, "a rolling block holds a contact block");
+        struct {  // the rolling block's lanes in b and the raw terms of its inertias
+            int lane[ck::kBlock];
+            double ri[ck::kBlock], rj[ck::kBlock], Ii[ck::kBlock], Ij[ck::kBlock], mi[ck::kBlock], mj[ck::kBlock];
+        } rl;
         int m = 0;
         int part = -1;  // direct: the part being computed
         const int* const owner = pair_owner_.data();
@@ -986,7 +992,9 @@ void Simulation::pair_forces(bool direct, int parts)
         // `Shared`: several parts, so a particle may belong to another part.
         auto flush_as = [&](auto shared) {
             ck::hertz_mindlin_block(b, m, dt, coeffs, detail);
-            // The tally terms, and the rolling torques added onto the block's.
+            // The tally terms; the contacts with rolling friction go to the
+            // law's block form, and their torques are added onto the block's.
+            int nr = 0;
             for (int q = 0; detail && q < m; ++q) {
                 const long k = b.pair[q];
                 const Index i = pr[k].i, j = pr[k].j;
@@ -998,24 +1006,44 @@ void Simulation::pair_forces(bool direct, int parts)
                     pair_m_[k].setZero();
                 }
                 if (!roll) continue;
-                const PairConstants& pc = materials.pair(p.material[i], p.material[j]);
-                if (!(pc.mu_r > 0.0)) continue;
-                HertzMindlinResult hm;
-                hm.F_n = b.F_n[q];
-                hm.S_n = b.S_n[q];
-                const Vec3 n(b.n[0][q], b.n[1][q], b.n[2][q]);
-                const double R_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-                const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-                const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
-                const Vec3 M = roll->torque(rolling_input(n, p.omega[i] - p.omega[j], hm, R_star, Ii * Ij / (Ii + Ij),
-                                                          p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]),
-                                                          pc.mu_r, dt),
-                                            pair_mr_[k]);
+                const double mu_r = materials.pair(p.material[i], p.material[j]).mu_r;
+                if (!(mu_r > 0.0)) continue;
+                rl.lane[nr] = q;
                 for (int e = 0; e < 3; ++e) {
-                    b.ti[e][q] += M[e];
-                    b.tj[e][q] -= M[e];
+                    rb.n[e][nr] = b.n[e][q];
+                    rb.w_rel[e][nr] = w[i][e] - w[j][e];
                 }
-                if (tally) pair_m_[k] = M;
+                rb.F_n[nr] = b.F_n[q];
+                rb.S_n[nr] = b.S_n[q];
+                rb.mu_r[nr] = mu_r;
+                rb.history[nr] = &mrs[k];
+                rl.ri[nr] = rad[i];
+                rl.rj[nr] = rad[j];
+                rl.Ii[nr] = p.inertia[i];
+                rl.Ij[nr] = p.inertia[j];
+                rl.mi[nr] = p.mass[i];
+                rl.mj[nr] = p.mass[j];
+                ++nr;
+            }
+            if (nr > 0) {
+                // R* and the rolling and spin inertias (rolling_input).
+#pragma omp simd
+                for (int r = 0; r < nr; ++r) {
+                    rb.R_star[r] = rl.ri[r] * rl.rj[r] / (rl.ri[r] + rl.rj[r]);
+                    const double Ii = rl.Ii[r] + rl.mi[r] * rl.ri[r] * rl.ri[r];
+                    const double Ij = rl.Ij[r] + rl.mj[r] * rl.rj[r] * rl.rj[r];
+                    rb.I_roll[r] = Ii * Ij / (Ii + Ij);
+                    rb.I_spin[r] = rl.Ii[r] * rl.Ij[r] / (rl.Ii[r] + rl.Ij[r]);
+                }
+                roll->torque_block(rb, nr, dt);
+                for (int r = 0; r < nr; ++r) {
+                    const int q = rl.lane[r];
+                    for (int e = 0; e < 3; ++e) {
+                        b.ti[e][q] += rb.M[e][r];
+                        b.tj[e][q] -= rb.M[e][r];
+                    }
+                    if (tally) pair_m_[b.pair[q]] = Vec3(rb.M[0][r], rb.M[1][r], rb.M[2][r]);
+                }
             }
             // The new springs and the loads. Direct: the loads of a run of
             // pairs with the same i (the list is sorted by i) are summed onto

@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
+#include <vector>
 
 using namespace dem;
 
@@ -87,6 +89,27 @@ TEST_CASE("Restitution is reproduced within 2% (exact damping mapping)", "[conta
     }
 }
 
+TEST_CASE("The exact damping mapping gives the bits of plain bisection", "[contact]")
+{
+    // gamma_n_for_restitution decides most bisection steps from solved
+    // points (restitution.cpp); plain bisection on [0, hi], hi the first
+    // power of two with r(hi) <= e, to a width of 1e-10 hi, must agree to
+    // the last bit. The restitutions of the bench, Table 2 and the tests.
+    auto plain = [](double e) {
+        double lo = 0.0, hi = 1.0;
+        while (restitution_of_gamma(hi) > e) hi *= 2.0;
+        for (int it = 0; it < 60 && hi - lo > 1e-10 * hi; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (restitution_of_gamma(mid) > e ? lo : hi) = mid;
+        }
+        return 0.5 * (lo + hi);
+    };
+    for (double e : {0.01, 0.08, 0.1, 0.15, 0.22, 0.28, 0.308, 0.5, 0.9, 0.999}) {
+        INFO("e = " << e);
+        CHECK(gamma_n_for_restitution(e) == plain(e));
+    }
+}
+
 TEST_CASE("EDEM's damping formula gives a restitution that differs from its input", "[contact]")
 {
     // Documented in restitution.hpp: EDEM's form is not the exact inverse.
@@ -150,4 +173,58 @@ TEST_CASE("Rolling-law registry knows every key and rejects unknown ones", "[con
     for (const auto& k : rolling_law_keys()) CHECK_NOTHROW(make_rolling_law(k, {}, "test"));
     CHECK_THROWS_WITH(make_rolling_law("sticky", {}, "contact.rolling"),
                       Catch::Contains("unknown rolling law 'sticky'") && Catch::Contains("epsd_type_c"));
+}
+
+TEST_CASE("Rolling laws: the block form gives the bits of torque() lane by lane", "[contact]")
+{
+    // Lanes at rest (w = 0), with the torque limited by I_spin |w| / dt and
+    // not, with and without history.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double dt = 1e-7;
+    for (const auto& key : rolling_law_keys()) {
+        const auto law = make_rolling_law(key, {}, "test");
+        if (!law) continue;
+        INFO("law " << key);
+        RollingBlock b;
+        std::vector<RollingInput> in(RollingBlock::kSize);
+        std::vector<Vec3> hist_block(RollingBlock::kSize), hist_lane(RollingBlock::kSize);
+        for (int q = 0; q < RollingBlock::kSize; ++q) {
+            RollingInput& c = in[q];
+            c.n = Vec3(u(rng), u(rng), u(rng)).normalized();
+            const double spin = q % 4 == 0 ? 0.0 : std::pow(10.0, 3 * u(rng));  // rad/s
+            c.w_rel = spin * Vec3(u(rng), u(rng), u(rng));
+            c.F_n = 10 * (1.5 + u(rng));
+            c.S_n = 1e6 * (1.5 + u(rng));
+            c.R_star = 2.5e-4 * (1.5 + u(rng));
+            c.I_roll = 1e-11 * (1.5 + u(rng));
+            c.I_spin = 1e-12 * (1.5 + u(rng));
+            c.mu_r = 0.3 * (1.0 + u(rng));
+            c.dt = dt;
+            hist_block[q] = hist_lane[q] = q % 3 ? Vec3(Vec3::Zero()) : Vec3(1e-6 * Vec3(u(rng), u(rng), u(rng)));
+            for (int e = 0; e < 3; ++e) {
+                b.n[e][q] = c.n[e];
+                b.w_rel[e][q] = c.w_rel[e];
+            }
+            b.F_n[q] = c.F_n;
+            b.S_n[q] = c.S_n;
+            b.R_star[q] = c.R_star;
+            b.I_roll[q] = c.I_roll;
+            b.I_spin[q] = c.I_spin;
+            b.mu_r[q] = c.mu_r;
+            b.history[q] = &hist_block[q];
+        }
+        law->torque_block(b, RollingBlock::kSize, dt);
+        int limited = 0;
+        for (int q = 0; q < RollingBlock::kSize; ++q) {
+            INFO("lane " << q);
+            const Vec3 M = law->torque(in[q], hist_lane[q]);
+            for (int e = 0; e < 3; ++e) CHECK(b.M[e][q] == M[e]);
+            CHECK(hist_block[q] == hist_lane[q]);
+            const double w = in[q].w_rel.norm();
+            if (w > 0 && in[q].mu_r * in[q].F_n * in[q].R_star > in[q].I_spin * w / dt) ++limited;
+        }
+        CHECK(limited > 0);                         // the spin limit is exercised
+        CHECK(limited < RollingBlock::kSize * 3 / 4);  // and the full torque too
+    }
 }

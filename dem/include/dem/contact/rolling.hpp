@@ -33,11 +33,25 @@ struct RollingInput {
     double dt = 0;
 };
 
+/// The inputs of torque() for a block of contacts, structure of arrays, one
+/// lane per contact (the pair loop of Simulation fills it), and the output.
+struct RollingBlock {
+    static constexpr int kSize = 64;
+    double n[3][kSize], w_rel[3][kSize];
+    double F_n[kSize], S_n[kSize], R_star[kSize], I_roll[kSize], I_spin[kSize], mu_r[kSize];
+    Vec3* history[kSize];  ///< each lane's history
+    double M[3][kSize];    ///< out: the torque on i
+};
+
 class RollingLaw {
 public:
     virtual ~RollingLaw() = default;
     /// Torque on i; `history` is the law's per-contact state (zero at contact start).
     virtual Vec3 torque(const RollingInput& in, Vec3& history) const = 0;
+    /// torque() for lanes 0 .. m-1 of a block, time step dt: the same bits
+    /// as torque() lane by lane, which is what this default does. A law may
+    /// override it with a loop that vectorises.
+    virtual void torque_block(RollingBlock& b, int m, double dt) const;
 };
 
 /// Creates a law by key; "none" gives nullptr. Throws InputError with the

@@ -14,6 +14,8 @@
 #include "dem/contact/rolling.hpp"
 #include "src/contact/rolling/laws.hpp"
 
+#include <cmath>
+
 namespace dem {
 
 namespace {
@@ -27,6 +29,27 @@ public:
         const double stop = in.I_spin * w / in.dt;
         if (m > stop) m = stop;
         return -m / w * in.w_rel;
+    }
+
+    // torque() on each lane, as selects between values computed on every
+    // lane (a lane with w = 0 divides by 1 instead), so the loop vectorises.
+    void torque_block(RollingBlock& b, int m, double dt) const override
+    {
+#pragma omp simd  // [vectorised]: tests/check_vectorised.sh
+        for (int q = 0; q < m; ++q) {
+            const double wx = b.w_rel[0][q], wy = b.w_rel[1][q], wz = b.w_rel[2][q];
+            const double w = std::sqrt(wx * wx + wy * wy + wz * wz);  // Eigen's norm()
+            const bool spin = !(w <= 0.0);
+            const double full = b.mu_r[q] * b.F_n[q] * b.R_star[q];
+            const double stop = b.I_spin[q] * w / dt;
+            const double mc = full > stop ? stop : full;
+            const double wd = spin ? w : 1.0;
+            const double s = -mc / wd;
+            const double mx = s * wx, my = s * wy, mz = s * wz;
+            b.M[0][q] = spin ? mx : 0.0;
+            b.M[1][q] = spin ? my : 0.0;
+            b.M[2][q] = spin ? mz : 0.0;
+        }
     }
 };
 }  // namespace

@@ -1,4 +1,5 @@
-// The rolling-law registry: adding a law is one file and one row here.
+// The rolling-law registry: adding a law is one file and one row here;
+// and the base class's lane-by-lane block form of a law.
 #include "dem/contact/rolling.hpp"
 #include "src/contact/rolling/laws.hpp"
 
@@ -14,6 +15,24 @@ const Row rows[] = {
     {"epsd_type_c", make_epsd_type_c},
 };
 }  // namespace
+
+void RollingLaw::torque_block(RollingBlock& b, int m, double dt) const
+{
+    for (int q = 0; q < m; ++q) {
+        RollingInput in;
+        in.n = Vec3(b.n[0][q], b.n[1][q], b.n[2][q]);
+        in.w_rel = Vec3(b.w_rel[0][q], b.w_rel[1][q], b.w_rel[2][q]);
+        in.F_n = b.F_n[q];
+        in.S_n = b.S_n[q];
+        in.R_star = b.R_star[q];
+        in.I_roll = b.I_roll[q];
+        in.I_spin = b.I_spin[q];
+        in.mu_r = b.mu_r[q];
+        in.dt = dt;
+        const Vec3 M = torque(in, *b.history[q]);
+        for (int e = 0; e < 3; ++e) b.M[e][q] = M[e];
+    }
+}
 
 std::vector<std::string> rolling_law_keys()
 {
