@@ -34,7 +34,7 @@ experiments::DropResult drop(const experiments::DropSettings& s, double dt_fract
 
 }  // namespace
 
-TEST_CASE("Drop test: impulse equals m v (1 + e_eff) and the momentum balance", "[drop]")
+TEST_CASE("Drop test: impulse equals m v (1 + e_eff), the momentum balance, the energy tally", "[drop]")
 {
     experiments::DropSettings s;
     s.height = 1.0;
@@ -74,29 +74,21 @@ TEST_CASE("Drop test: impulse equals m v (1 + e_eff) and the momentum balance", 
     CHECK(a.dissipated_normal > 0);
     // The tally and the balance residual agree.
     CHECK(tally == Approx(a.dissipated - b.dissipated).epsilon(0.02 * before / tally));
-}
 
-TEST_CASE("Drop test: the dissipation tally switched off changes no other result", "[drop]")
-{
-    experiments::DropSettings s;
-    s.height = 1.0;
-    s.max_time = 3e-4;  // through the force peak, with damping, friction and rolling at work
-    const auto on = drop(s, 1.0, "", "tally_on");
+    // The tally switched off (output.energy_tally: false) changes no other
+    // result, to the bit: the force record, the state and its energies.
     s.energy_tally = false;
-    const auto off = drop(s, 1.0, "", "tally_off");
-    REQUIRE(on.force.size() > 10);
-    REQUIRE(on.energy_after.dissipated_normal > 0);
+    const auto off = drop(s, 1.0, "", "impulse_no_tally");
     CHECK(off.energy_after.dissipated_tally() == 0.0);  // not summed
-    // Bit for bit: the force record, the state-derived energies, the velocities.
-    CHECK(off.force == on.force);
-    CHECK(off.impulse == on.impulse);
-    CHECK(off.v_final == on.v_final);
-    CHECK(off.steps == on.steps);
-    CHECK(off.energy_after.kinetic_translational == on.energy_after.kinetic_translational);
-    CHECK(off.energy_after.kinetic_rotational == on.energy_after.kinetic_rotational);
-    CHECK(off.energy_after.bond_elastic == on.energy_after.bond_elastic);
-    CHECK(off.energy_after.contact_elastic == on.energy_after.contact_elastic);
-    CHECK(off.energy_after.dissipated == on.energy_after.dissipated);  // the balance residual
+    CHECK(off.force == r.force);
+    CHECK(off.impulse == r.impulse);
+    CHECK(off.v_final == r.v_final);
+    CHECK(off.steps == r.steps);
+    CHECK(off.energy_after.kinetic_translational == a.kinetic_translational);
+    CHECK(off.energy_after.kinetic_rotational == a.kinetic_rotational);
+    CHECK(off.energy_after.bond_elastic == a.bond_elastic);
+    CHECK(off.energy_after.contact_elastic == a.contact_elastic);
+    CHECK(off.energy_after.dissipated == a.dissipated);  // the balance residual
 }
 
 TEST_CASE("Drop test: the peak force converges as the time step is halved", "[drop]")
