@@ -44,10 +44,10 @@
 //                                   reference_rate: 1 (1/s): strengths x (1 + C ln(max(1,
 //                                   |v_n|/L / reference_rate))); see bond/strength_scatter.hpp
 //                                   and bond/rate_strength.hpp
-//   output: {directory: results, vtk_interval: 5e-5 (0: off),
-//            energy_tally: true}   false: no dissipation tally (energy_J.tally and
+//   output: {directory: results, vtk_interval: 5e-5 (0: off), dissipation_tally: true}
+//                                   dissipation_tally false: no tally (energy_J.tally and
 //                                   budget_error_relative left out of summary.json;
-//                                   about 10 % faster, every other result the same)
+//                                   about 12 % faster, every other result the same)
 //   threads: 0
 // Command-line overrides: --output DIR --height H --orientation O --seed S.
 // Writes: drop.yaml, case.yaml + particles.csv (the generated DEM case),
@@ -147,10 +147,10 @@ DropInput read_input(const std::filesystem::path& file)
     }
     {
         const io::YamlNode o = top.section("output");
-        o.keys({"directory", "vtk_interval", "energy_tally"});
+        o.keys({"directory", "vtk_interval", "dissipation_tally"});
         in.out_dir = base / o.get_str("directory", "results");
         in.vtk_interval = o.get("vtk_interval", 5e-5, 0, 10);
-        s.energy_tally = o.get_bool("energy_tally", s.energy_tally);
+        s.dissipation_tally = o.get_bool("dissipation_tally", s.dissipation_tally);
     }
     in.threads = static_cast<int>(top.get_int("threads", 0, 0, 1024));
     in.resolved = top.emit();
@@ -375,8 +375,8 @@ int cmd_drop(int argc, char** argv)
     j["energy_J"]["contact_elastic_after"] = a.contact_elastic;
     j["energy_J"]["gravity_work"] = b.gravity_potential - a.gravity_potential;
     j["energy_J"]["dissipated"] = a.dissipated;  // the balance residual
-    j["energy_J"]["tally_on"] = s.energy_tally;
-    if (s.energy_tally) {  // the engine's independent tally (simulation.hpp), over the drop
+    j["energy_J"]["dissipation_tally"] = s.dissipation_tally;
+    if (s.dissipation_tally) {  // the engine's independent tally (simulation.hpp), over the drop
         auto& t = j["energy_J"]["tally"];
         t["normal_damping"] = a.dissipated_normal - b.dissipated_normal;
         t["tangential_damping"] = a.dissipated_tangential - b.dissipated_tangential;

@@ -24,7 +24,7 @@
 //                                  clipped to [0.5, 2]; 0: off
 //   vtk_interval: 0                s; VTK frames per specimen (0: none, the default)
 //                                  (each specimen's dissipation tally is off unless the
-//                                  base sets output.energy_tally: true)
+//                                  base sets output.dissipation_tally: true)
 //   parallel: 2                    child processes at a time
 //   threads_per_job: 1             OMP_NUM_THREADS of each child
 //   timeout: 0                     s per run; 0: none
@@ -237,7 +237,7 @@ int cmd_drop_batch(int argc, char** argv)
     base["model"] = model_dir.string();
     base["output"]["vtk_interval"] = g(vtk_interval);
     // The batch reports no energies: the tally is off unless the base asks for it.
-    if (!base["output"]["energy_tally"]) base["output"]["energy_tally"] = false;
+    if (!base["output"]["dissipation_tally"]) base["output"]["dissipation_tally"] = false;
     const double strength0 = strength_cv > 0 ? base_shell_strength(base, model_dir, file.string()) : 0;
     const double sig = std::sqrt(std::log1p(strength_cv * strength_cv)), mu = -0.5 * sig * sig;
     const double sig_size = std::sqrt(std::log1p(size_cv * size_cv)), mu_size = -0.5 * sig_size * sig_size;

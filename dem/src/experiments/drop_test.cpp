@@ -253,9 +253,9 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
     r.v_before = com_vz();
     // The energy budget of the report needs the tally (the clam is released
     // above the plate, so nothing is dissipated before this). It costs about
-    // a tenth of the run and changes nothing else, so studies that do not
-    // report it switch it off (output.energy_tally: false).
-    sim.settings.dissipation_tally = s.energy_tally;
+    // 12 % of a quick drop and changes nothing else, so studies that do not
+    // report it switch it off (output.dissipation_tally: false).
+    sim.settings.dissipation_tally = s.dissipation_tally;
     r.energy_before = sim.energies();
     const double dt = sim.settings.time_step;
     // Compliant plate: its contact half-kicks bracket each particle step, and

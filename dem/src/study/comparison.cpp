@@ -257,7 +257,7 @@ std::vector<std::vector<Observables>> predict(const ComparisonModel& m, const st
                 }
                 // No frames, no dissipation tally: the comparison reads neither.
                 d["output"]["vtk_interval"] = 0;
-                d["output"]["energy_tally"] = false;
+                d["output"]["dissipation_tally"] = false;
                 YAML::Emitter em;
                 em << d;
                 Job j;

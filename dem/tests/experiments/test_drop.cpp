@@ -75,9 +75,9 @@ TEST_CASE("Drop test: impulse equals m v (1 + e_eff), the momentum balance, the 
     // The tally and the balance residual agree.
     CHECK(tally == Approx(a.dissipated - b.dissipated).epsilon(0.02 * before / tally));
 
-    // The tally switched off (output.energy_tally: false) changes no other
+    // The tally switched off (output.dissipation_tally: false) changes no other
     // result, to the bit: the force record, the state and its energies.
-    s.energy_tally = false;
+    s.dissipation_tally = false;
     const auto off = drop(s, 1.0, "", "impulse_no_tally");
     CHECK(off.energy_after.dissipated_tally() == 0.0);  // not summed
     CHECK(off.force == r.force);

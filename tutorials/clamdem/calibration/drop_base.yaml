@@ -9,7 +9,7 @@
 #  - the gauge filter cutoff at 16 Hz instead of 100 Hz (README.md, "Drop-test
 #    calibration": the paper's 4.67 N is the impulse spread over ~20 ms);
 #  - no VTK frames (vtk_interval: 0) and no dissipation tally
-#    (energy_tally: false), which the study does not need.
+#    (dissipation_tally: false), which the study does not need.
 # Keys: dem/apps/clamdem/drop.cpp.
 model: ../../../../../clamModel/model_quick
 height: 1.30
@@ -25,4 +25,4 @@ physics:
     shell-shell: {normal_strength: 8.35e6, shear_stiffness: 3.23e12}
     shell-flesh: {normal_stiffness: 1.48e13, shear_stiffness: 1.48e13}
     flesh-flesh: {normal_stiffness: 3.64e11, shear_stiffness: 3.64e11}
-output: {directory: results, vtk_interval: 0, energy_tally: false}
+output: {directory: results, vtk_interval: 0, dissipation_tally: false}

@@ -51,9 +51,9 @@
 ///               A single broken bond is damage, not a fracture.
 /// The measured force comes from the measurement chain (measurement_chain.hpp).
 /// Energies: before and after the run (Simulation::energies); with
-/// `energy_tally` (the default) the engine also sums the work of each
+/// `dissipation_tally` (the default) the engine also sums the work of each
 /// dissipation mechanism (settings.dissipation_tally, simulation.hpp), which
-/// takes about a tenth of the run and changes no other result.
+/// takes about 12 % of a quick drop's run and changes no other result.
 #include "dem/clam/model.hpp"
 #include "dem/experiments/air_drag.hpp"
 #include "dem/experiments/measurement_chain.hpp"
@@ -85,7 +85,7 @@ struct DropSettings {
     double tilt_angle = 0;             ///< tilt.angle, degrees, [0, 90]
     double tilt_azimuth = 0;           ///< tilt.azimuth, degrees, [0, 360)
     MeasurementChain chain;
-    bool energy_tally = true;          ///< output.energy_tally: the dissipation tally (below)
+    bool dissipation_tally = true;     ///< output.dissipation_tally (below)
 };
 
 /// Rotation of the model for an orientation name; InputError lists the names.
