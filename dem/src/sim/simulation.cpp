@@ -447,7 +447,7 @@ void Simulation::rebuild_lists()
 
 void Simulation::set_pair_coeffs()
 {
-    // Particles of the same material, radius and mass share a class. With
+    // Particles of the same material, radius, mass and inertia share a class. With
     // few classes the table holds the constants of each pair of classes, so
     // the pair loop reads them from a table in L1 instead of 48 bytes per
     // pair from memory; otherwise it holds one entry per pair. The entries
@@ -460,13 +460,22 @@ void Simulation::set_pair_coeffs()
                               p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
                               p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));
     };
+    // The rolling constants, as the pair loop computed them for each contact.
+    auto rolling = [&](Index i, Index j) {
+        const double Ii = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+        const double Ij = p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j];
+        return RollingConsts{materials.pair(p.material[i], p.material[j]).mu_r,
+                             p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]), Ii * Ij / (Ii + Ij),
+                             p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j])};
+    };
+    const bool roll = rolling_ != nullptr;
     Index rep[max_classes];
     int nc = 0;
     particle_class_.resize(n);
     for (std::size_t i = 0; i < n && nc <= max_classes; ++i) {
         int c = 0;
         while (c < nc && !(p.material[rep[c]] == p.material[i] && p.radius[rep[c]] == p.radius[i]
-                           && p.mass[rep[c]] == p.mass[i]))
+                           && p.mass[rep[c]] == p.mass[i] && p.inertia[rep[c]] == p.inertia[i]))
             ++c;
         if (c == nc) {
             if (nc == max_classes) {
@@ -480,16 +489,22 @@ void Simulation::set_pair_coeffs()
     pair_cidx_.resize(np);
     if (nc <= max_classes) {
         coeff_table_.resize(static_cast<std::size_t>(nc) * nc);
+        roll_table_.resize(roll ? coeff_table_.size() : 0);
         for (int a = 0; a < nc; ++a)
-            for (int b = 0; b < nc; ++b) coeff_table_[a * nc + b] = coeffs(rep[a], rep[b]);
+            for (int b = 0; b < nc; ++b) {
+                coeff_table_[a * nc + b] = coeffs(rep[a], rep[b]);
+                if (roll) roll_table_[a * nc + b] = rolling(rep[a], rep[b]);
+            }
         for (std::size_t k = 0; k < np; ++k)
             pair_cidx_[k] = particle_class_[pairs_[k].i] * nc + particle_class_[pairs_[k].j];
     } else {
         if (np > static_cast<std::size_t>(std::numeric_limits<int>::max() / contact_kernel::kCoeffs))
             throw StateError("too many contact pairs for the pair kernel's index (" + std::to_string(np) + ")");
         coeff_table_.resize(np);
+        roll_table_.resize(roll ? np : 0);
         for (std::size_t k = 0; k < np; ++k) {
             coeff_table_[k] = coeffs(pairs_[k].i, pairs_[k].j);
+            if (roll) roll_table_[k] = rolling(pairs_[k].i, pairs_[k].j);
             pair_cidx_[k] = static_cast<int>(k);
         }
     }
@@ -965,10 +980,8 @@ void Simulation::pair_forces(bool direct, int parts)
         ck::PairBlock b;
         RollingBlock rb;
         static_assert(RollingBlock::kSize >= ck::kBlock, "a rolling block holds a contact block");
-        struct {  // the rolling block's lanes in b and the raw terms of its inertias
-            int lane[ck::kBlock];
-            double ri[ck::kBlock], rj[ck::kBlock], Ii[ck::kBlock], Ij[ck::kBlock], mi[ck::kBlock], mj[ck::kBlock];
-        } rl;
+        int lane[ck::kBlock];  // the rolling block's lanes in b
+        const RollingConsts* const rtab = roll_table_.data();
         int m = 0;
         int part = -1;  // direct: the part being computed
         const int* const owner = pair_owner_.data();
@@ -1006,38 +1019,26 @@ void Simulation::pair_forces(bool direct, int parts)
                     pair_m_[k].setZero();
                 }
                 if (!roll) continue;
-                const double mu_r = materials.pair(p.material[i], p.material[j]).mu_r;
-                if (!(mu_r > 0.0)) continue;
-                rl.lane[nr] = q;
+                const RollingConsts& rc = rtab[b.cc[q]];
+                if (!(rc.mu_r > 0.0)) continue;
+                lane[nr] = q;
                 for (int e = 0; e < 3; ++e) {
                     rb.n[e][nr] = b.n[e][q];
                     rb.w_rel[e][nr] = w[i][e] - w[j][e];
                 }
                 rb.F_n[nr] = b.F_n[q];
                 rb.S_n[nr] = b.S_n[q];
-                rb.mu_r[nr] = mu_r;
+                rb.mu_r[nr] = rc.mu_r;
+                rb.R_star[nr] = rc.R_star;
+                rb.I_roll[nr] = rc.I_roll;
+                rb.I_spin[nr] = rc.I_spin;
                 rb.history[nr] = &mrs[k];
-                rl.ri[nr] = rad[i];
-                rl.rj[nr] = rad[j];
-                rl.Ii[nr] = p.inertia[i];
-                rl.Ij[nr] = p.inertia[j];
-                rl.mi[nr] = p.mass[i];
-                rl.mj[nr] = p.mass[j];
                 ++nr;
             }
             if (nr > 0) {
-                // R* and the rolling and spin inertias (rolling_input).
-#pragma omp simd
-                for (int r = 0; r < nr; ++r) {
-                    rb.R_star[r] = rl.ri[r] * rl.rj[r] / (rl.ri[r] + rl.rj[r]);
-                    const double Ii = rl.Ii[r] + rl.mi[r] * rl.ri[r] * rl.ri[r];
-                    const double Ij = rl.Ij[r] + rl.mj[r] * rl.rj[r] * rl.rj[r];
-                    rb.I_roll[r] = Ii * Ij / (Ii + Ij);
-                    rb.I_spin[r] = rl.Ii[r] * rl.Ij[r] / (rl.Ii[r] + rl.Ij[r]);
-                }
                 roll->torque_block(rb, nr, dt);
                 for (int r = 0; r < nr; ++r) {
-                    const int q = rl.lane[r];
+                    const int q = lane[r];
                     for (int e = 0; e < 3; ++e) {
                         b.ti[e][q] += rb.M[e][r];
                         b.tj[e][q] -= rb.M[e][r];

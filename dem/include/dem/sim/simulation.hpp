@@ -292,7 +292,13 @@ private:
     std::vector<Pair> pairs_;
     std::vector<ContactCoeffs> coeff_table_;    // pair constants, set at list rebuild (set_pair_coeffs)
     std::vector<int> pair_cidx_;                // each pair's entry in coeff_table_
-    std::vector<int> particle_class_;           // same material, radius and mass: same class
+    std::vector<int> particle_class_;           // same material, radius, mass and inertia: same class
+    // The rolling law's constants of each coeff_table_ entry: mu_r, R*, I_roll,
+    // I_spin (as rolling_input); empty without a rolling law.
+    struct RollingConsts {
+        double mu_r, R_star, I_roll, I_spin;
+    };
+    std::vector<RollingConsts> roll_table_;
     std::vector<std::uint8_t> pair_touch_;      // 1: in contact at the last evaluation
     std::vector<Vec3> pair_xi_, pair_mr_;       // tangential and rolling history
     std::vector<Vec3> pair_f_, pair_ti_, pair_tj_;
