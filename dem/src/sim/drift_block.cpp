@@ -210,6 +210,9 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
     Scratch s;
     zero_unless(s.fe, a.f_ext);
     zero_unless(s.te, a.t_ext);
+    // Without external loads every lane's work is +0.0 or -0.0, and so
+    // their sums are +0.0: the sums (scalar, in particle order) are skipped.
+    const bool ext_loads = a.f_ext || a.t_ext;
     for (std::size_t b0 = i0; b0 < i1; b0 += kBlock) {
         const int m = static_cast<int>(std::min<std::size_t>(kBlock, i1 - b0));
         const std::uint8_t* const fixed = a.fixed + b0;
@@ -224,7 +227,7 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         }
         if (a.pre_kick) {  // the last step's second half-kick, with the same loads
             half_kick(s.v, s.w, s.f, s.t, s.fe, s.te, s.free, s.work, m, a.inv_mass + b0, a.inv_inertia + b0, h);
-            for (int q = 0; q < m; ++q)
+            for (int q = 0; ext_loads && q < m; ++q)
                 if (!fixed[q]) kwork += s.work[q];
         }
         if (a.q)
@@ -232,7 +235,7 @@ double first_half_step(const DriftArrays& a, std::size_t i0, std::size_t i1, dou
         else
             kick_drift<false>(s, m, a.inv_mass + b0, a.inv_inertia + b0, dt, h);
         // The work, in particle order.
-        for (int q = 0; q < m; ++q)
+        for (int q = 0; ext_loads && q < m; ++q)
             if (!fixed[q]) ext += s.work[q];
         if (a.q) {
             // libm for the rare large turns.
