@@ -4,7 +4,55 @@
 // not depend on the vector width.
 #include "bond_block.hpp"
 
+#include <cstddef>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace dem::bond_kernel {
+
+void gather_kinematics(BondBlock& s, int m, const std::uint32_t* a, const std::uint32_t* b, const double* x,
+                       const double* v, const double* w)
+{
+    int j = 0;
+#if defined(__SSE2__)
+    // Lanes j and j + 1: (x, y) of each particle in one load, the two x and
+    // the two y paired by an unpack, each pair in one store; z by halves.
+    auto pair = [&](const double* p0, const double* p1, double (*out)[kBlock]) {
+        const __m128d u = _mm_loadu_pd(p0), t = _mm_loadu_pd(p1);
+        _mm_storeu_pd(&out[0][j], _mm_unpacklo_pd(u, t));
+        _mm_storeu_pd(&out[1][j], _mm_unpackhi_pd(u, t));
+        _mm_storeu_pd(&out[2][j], _mm_loadh_pd(_mm_load_sd(p0 + 2), p1 + 2));
+    };
+    for (; j + 1 < m; j += 2) {
+        const std::size_t a0 = 3 * static_cast<std::size_t>(a[j]), a1 = 3 * static_cast<std::size_t>(a[j + 1]);
+        const std::size_t b0 = 3 * static_cast<std::size_t>(b[j]), b1 = 3 * static_cast<std::size_t>(b[j + 1]);
+        // d = x_b - x_a, component by component (the subtractions of the
+        // lane-by-lane copy).
+        const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(x + b0), _mm_loadu_pd(x + a0));
+        const __m128d d1 = _mm_sub_pd(_mm_loadu_pd(x + b1), _mm_loadu_pd(x + a1));
+        _mm_storeu_pd(&s.d[0][j], _mm_unpacklo_pd(d0, d1));
+        _mm_storeu_pd(&s.d[1][j], _mm_unpackhi_pd(d0, d1));
+        _mm_storeu_pd(&s.d[2][j], _mm_sub_pd(_mm_loadh_pd(_mm_load_sd(x + b0 + 2), x + b1 + 2),
+                                             _mm_loadh_pd(_mm_load_sd(x + a0 + 2), x + a1 + 2)));
+        pair(v + a0, v + a1, s.va);
+        pair(v + b0, v + b1, s.vb);
+        pair(w + a0, w + a1, s.wa);
+        pair(w + b0, w + b1, s.wb);
+    }
+#endif
+    for (; j < m; ++j) {
+        const std::size_t ia = 3 * static_cast<std::size_t>(a[j]), ib = 3 * static_cast<std::size_t>(b[j]);
+        for (int c = 0; c < 3; ++c) {
+            s.d[c][j] = x[ib + c] - x[ia + c];
+            s.va[c][j] = v[ia + c];
+            s.vb[c][j] = v[ib + c];
+            s.wa[c][j] = w[ia + c];
+            s.wb[c][j] = w[ib + c];
+        }
+    }
+}
 
 namespace {
 

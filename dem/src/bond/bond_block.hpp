@@ -7,6 +7,7 @@
 // twice with different instruction sets. The formulas are those of
 // dem/include/dem/bond/parallel_bond.hpp.
 #include <cmath>
+#include <cstdint>
 
 namespace dem::bond_kernel {
 
@@ -40,6 +41,14 @@ struct BondBlock {
     double Fn[kBlock], Mt[kBlock], vn[kBlock], sigma[kBlock], tau[kBlock], u[kBlock], intact[kBlock];
     double F[3][kBlock], ta[3][kBlock], tb[3][kBlock], Fd[3][kBlock], Md[3][kBlock];
 };
+
+// The gather of the particle kinematics: for lanes j < m with particles
+// a[j], b[j], s.d = x_b - x_a and s.va, s.vb, s.wa, s.wb, from the particle
+// arrays x, v, w (three packed doubles a particle). Two lanes at a time
+// with 128-bit loads and stores where the target has them (half the stores
+// of a lane-by-lane copy); the same values either way.
+void gather_kinematics(BondBlock& s, int m, const std::uint32_t* a, const std::uint32_t* b, const double* x,
+                       const double* v, const double* w);
 
 // The bond store's history (BondStore, dem/include/dem/bond/bonds.hpp) from
 // the block's first bond on, one column per component.

@@ -197,16 +197,11 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             const long k0 = blk * kBlock;
             const int m = static_cast<int>(std::min<long>(kBlock, nb - k0));
             bond_kernel::BondBlock s;
+            static_assert(sizeof(Index) == sizeof(std::uint32_t), "the gather takes 32-bit indices");
+            bond_kernel::gather_kinematics(s, m, &bonds.a[k0], &bonds.b[k0], X, V, W);
             for (int j = 0; j < m; ++j) {
                 const Index ia = bonds.a[k0 + j], ib = bonds.b[k0 + j];
                 const TypeConstants& t = tc[bonds.type[k0 + j]];
-                for (int c = 0; c < 3; ++c) {
-                    s.d[c][j] = X[3 * ib + c] - X[3 * ia + c];
-                    s.va[c][j] = V[3 * ia + c];
-                    s.vb[c][j] = V[3 * ib + c];
-                    s.wa[c][j] = W[3 * ia + c];
-                    s.wb[c][j] = W[3 * ib + c];
-                }
                 s.ra[j] = p.radius[ia];
                 s.rb[j] = p.radius[ib];
                 s.Sn[j] = t.Sn;
