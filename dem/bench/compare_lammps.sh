@@ -13,6 +13,17 @@
 #      the same axial stiffness k = S_n pi r^2 = 1.492e6 N/m, i.e.
 #      K = k/2 = 7.461e5 (E = K (r - r0)^2), r0 = spacing. LAMMPS's harmonic
 #      bond has no shear/twist/bending terms, so it does less work per bond.
+#   r: clamdem's case b against LAMMPS's bond_style bpm/rotational (BPM
+#      package: normal, shear, twist and bending, as a parallel bond), the
+#      like-for-like bonded reference: k_r = k_s = S pi r^2 = 1.492e6 N/m,
+#      k_t = S_t J = 0.1865 N m/rad, k_b = S_n I = 0.09327 N m/rad (I = pi
+#      r^4/4, J = 2 I), no damping, break no, overlay/pair yes (the contact
+#      stays on, as in case b), atom_style bpm/sphere, fix nve/bpm/sphere.
+#      Debian 12's LAMMPS (29 Sep 2021) has no BPM package (it came in
+#      4May2022), so case r needs another lmp: $LMP_BPM, else the one that
+#      --build-bpm builds (LAMMPS 4Feb2025 from Debian 13's source package,
+#      packages GRANULAR, MOLECULE and BPM, -O3, MPI; about 5 min on 2
+#      cores) under ${XDG_CACHE_HOME:-~/.cache}/clamfoam/lammps-bpm.
 #
 # LAMMPS mapping: pair_style granular, hertz/material E e nu with damping
 # tsuji (the normal coefficient is then the restitution e = 0.22), tangential
@@ -33,8 +44,10 @@
 # the time-step loops are compared: clamdem's timed stepping loop and
 # LAMMPS's "Loop time".
 #
-# usage: compare_lammps.sh [--steps N] [--threads LIST] [--case a|b|ab] [--quick]
-#                          [--repeat R] [--keep] [--no-pin]
+# usage: compare_lammps.sh [--steps N] [--threads LIST] [--case a|b|r|ab|...] [--quick]
+#                          [--repeat R] [--keep] [--no-pin] [--build-bpm]
+#   --case C    the cases, in that order: any of a, b and r (default ab)
+#   --build-bpm build the LAMMPS of case r if it is missing (see above)
 #   --repeat R  run each tool R times per case and thread count, alternating
 #               the tools (default 1; use 5 or more on a shared machine). The
 #               key=value line gives the median wall time of each tool and
@@ -47,6 +60,9 @@
 #               the two vCPUs at a time ran 1.1-1.5x slower, and which one
 #               changed over minutes, so an unpinned run's time depended on
 #               where the scheduler put it.
+# LAMMPS for cases a and b: $LMP, else lmp (or lmp_serial, lmp_mpi,
+# lmp_stable) on PATH, else Debian's lammps package, installed when run as
+# root.
 # clamdem is taken from $CLAMDEM, else $CLAMFOAM_DIR/build/dem/bin/clamdem
 # (CLAMFOAM_DIR defaults to the checkout this script lies in), else clamdem
 # on PATH.
@@ -58,6 +74,7 @@ cases="ab"
 keep=0
 repeat=1
 pin_run=1
+build_bpm=0
 die() { echo "compare_lammps.sh: $*" >&2; exit 2; }
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -68,51 +85,104 @@ while [[ $# -gt 0 ]]; do
         --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
         --keep) keep=1; shift ;;
         --no-pin) pin_run=0; shift ;;
-        -h|--help) sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        --build-bpm) build_bpm=1; shift ;;
+        -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1' (see --help)" ;;
     esac
 done
 [[ "$steps" =~ ^[1-9][0-9]*$ ]] || die "--steps: '$steps' is not a positive integer"
 [[ "$threads" =~ ^[1-9][0-9]*(,[1-9][0-9]*)*$ ]] || die "--threads: '$threads' is not a list like 1,2"
 [[ "$repeat" =~ ^[1-9][0-9]*$ ]] || die "--repeat: '$repeat' is not a positive integer"
-case "$cases" in a|b|ab|ba) ;; *) die "--case: '$cases' is not one of a, b, ab" ;; esac
+[[ "$cases" =~ ^[abr]+$ ]] || die "--case: '$cases' is not made of the cases a, b and r (e.g. ab, r, abr)"
 
 # --- LAMMPS ----------------------------------------------------------------
-find_lmp() {
-    local c
-    for c in lmp lmp_serial lmp_mpi lmp_stable; do
-        if command -v "$c" >/dev/null 2>&1; then command -v "$c"; return 0; fi
+LMP_A="" lmp_version="" lmp_par=mpi
+if [[ $cases == *[ab]* ]]; then  # cases a and b
+    find_lmp() {
+        local c
+        for c in lmp lmp_serial lmp_mpi lmp_stable; do
+            if command -v "$c" >/dev/null 2>&1; then command -v "$c"; return 0; fi
+        done
+        return 1
+    }
+    if [[ -n ${LMP:-} ]]; then  # given: cases a and b run it
+        command -v "$LMP" >/dev/null 2>&1 || die "LMP=$LMP is not an executable"
+    elif ! LMP=$(find_lmp); then
+        if [[ $(id -u) -eq 0 ]]; then
+            echo "compare_lammps.sh: LAMMPS not found, installing Debian's lammps package" >&2
+            DEBIAN_FRONTEND=noninteractive apt-get update -q >&2
+            DEBIAN_FRONTEND=noninteractive apt-get install -y -q lammps >&2
+            LMP=$(find_lmp) || { echo "compare_lammps.sh: lammps installed but no lmp executable found" >&2; exit 1; }
+        else
+            echo "compare_lammps.sh: LAMMPS (lmp) not found; install it with:" >&2
+            echo "  sudo apt-get install -y lammps" >&2
+            exit 1
+        fi
+    fi
+    lmp_help=$("$LMP" -h 2>/dev/null || true)
+    lmp_version=$(printf '%s\n' "$lmp_help" | sed -n 's/^Large-scale Atomic[^-]* - //p' | head -1)
+    [[ -n $lmp_version ]] || lmp_version="unknown version"
+    # Installed packages: the lines between "Installed packages:" and the next blank line.
+    lmp_pkgs=$(printf '%s\n' "$lmp_help" | sed -n '/^Installed packages:/,/^List of individual/p')
+    for p in GRANULAR MOLECULE; do
+        grep -qw "$p" <<<"$lmp_pkgs" || { echo "compare_lammps.sh: $LMP lacks the $p package" >&2; exit 1; }
     done
-    return 1
-}
-if ! LMP=$(find_lmp); then
-    if [[ $(id -u) -eq 0 ]]; then
-        echo "compare_lammps.sh: LAMMPS not found, installing Debian's lammps package" >&2
-        DEBIAN_FRONTEND=noninteractive apt-get update -q >&2
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -q lammps >&2
-        LMP=$(find_lmp) || { echo "compare_lammps.sh: lammps installed but no lmp executable found" >&2; exit 1; }
-    else
-        echo "compare_lammps.sh: LAMMPS (lmp) not found; install it with:" >&2
-        echo "  sudo apt-get install -y lammps" >&2
-        exit 1
+    if grep -qwE 'OPENMP|USER-OMP' <<<"$lmp_pkgs"; then lmp_par=omp; else lmp_par=mpi; fi
+    if [[ $lmp_par == mpi ]]; then
+        command -v mpirun >/dev/null 2>&1 || { echo "compare_lammps.sh: LAMMPS has no OPENMP package and mpirun is missing" >&2; exit 1; }
     fi
+    LMP_A=$LMP
 fi
-lmp_help=$("$LMP" -h 2>/dev/null || true)
-lmp_version=$(printf '%s\n' "$lmp_help" | sed -n 's/^Large-scale Atomic[^-]* - //p' | head -1)
-[[ -n $lmp_version ]] || lmp_version="unknown version"
-# Installed packages: the lines between "Installed packages:" and the next blank line.
-lmp_pkgs=$(printf '%s\n' "$lmp_help" | sed -n '/^Installed packages:/,/^List of individual/p')
-for p in GRANULAR MOLECULE; do
-    grep -qw "$p" <<<"$lmp_pkgs" || { echo "compare_lammps.sh: $LMP lacks the $p package" >&2; exit 1; }
-done
-if grep -qwE 'OPENMP|USER-OMP' <<<"$lmp_pkgs"; then lmp_par=omp; else lmp_par=mpi; fi
 mpi_flags=()
-if [[ $lmp_par == mpi ]]; then
-    command -v mpirun >/dev/null 2>&1 || { echo "compare_lammps.sh: LAMMPS has no OPENMP package and mpirun is missing" >&2; exit 1; }
-    if mpirun --version 2>&1 | grep -q "Open MPI"; then
-        [[ $(id -u) -eq 0 ]] && mpi_flags+=(--allow-run-as-root)
-        mpi_flags+=(--oversubscribe)
+if command -v mpirun >/dev/null 2>&1 && mpirun --version 2>&1 | grep -q "Open MPI"; then
+    [[ $(id -u) -eq 0 ]] && mpi_flags+=(--allow-run-as-root)
+    mpi_flags+=(--oversubscribe)
+fi
+
+# --- LAMMPS with the BPM package (case r) ----------------------------------
+bpm_dir=${XDG_CACHE_HOME:-$HOME/.cache}/clamfoam/lammps-bpm
+# Debian 13 (trixie)'s source package; the pool keeps it while a suite uses
+# it (if it is gone, build any LAMMPS with BPM and set LMP_BPM).
+bpm_version=20250204+dfsg.1
+bpm_sha256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
+build_lmp_bpm() {
+    local src=lammps_$bpm_version.orig.tar.xz url=http://deb.debian.org/debian/pool/main/l/lammps
+    mkdir -p "$bpm_dir"
+    echo "compare_lammps.sh: building LAMMPS $bpm_version with GRANULAR, MOLECULE and BPM in $bpm_dir (about 5 min on 2 cores)" >&2
+    if [[ ! -f $bpm_dir/$src ]]; then
+        curl -fsS -o "$bpm_dir/$src.part" "$url/$src" || die "cannot download $url/$src"
+        mv "$bpm_dir/$src.part" "$bpm_dir/$src"
     fi
+    echo "$bpm_sha256  $bpm_dir/$src" | sha256sum -c --quiet - >&2 \
+        || die "$bpm_dir/$src: not the expected file (sha256); remove it to download it again"
+    command -v cmake >/dev/null 2>&1 && command -v mpicxx >/dev/null 2>&1 \
+        || die "building LAMMPS needs cmake and an MPI compiler (apt-get install cmake libopenmpi-dev)"
+    rm -rf "$bpm_dir/src" "$bpm_dir/build"
+    mkdir -p "$bpm_dir/src" "$bpm_dir/build"
+    tar xJf "$bpm_dir/$src" -C "$bpm_dir/src" --strip-components 1
+    (cd "$bpm_dir/build" \
+        && cmake "$bpm_dir/src/cmake" -DCMAKE_BUILD_TYPE=Release -DPKG_GRANULAR=on -DPKG_BPM=on -DPKG_MOLECULE=on \
+                 -DBUILD_MPI=on -DBUILD_OMP=off -DBUILD_SHARED_LIBS=off \
+        && make -j"$(nproc)") >"$bpm_dir/build.log" 2>&1 || die "the LAMMPS build failed: see $bpm_dir/build.log"
+    cp "$bpm_dir/build/lmp" "$bpm_dir/lmp"
+}
+LMP_R=""
+if [[ $cases == *r* ]]; then
+    if [[ -n ${LMP_BPM:-} ]]; then
+        LMP_R=$LMP_BPM
+    elif [[ -x $bpm_dir/lmp ]]; then
+        LMP_R=$bpm_dir/lmp
+    elif [[ $build_bpm -eq 1 ]]; then
+        build_lmp_bpm
+        LMP_R=$bpm_dir/lmp
+    else
+        die "case r needs a LAMMPS with the BPM package (Debian 12's has none): set LMP_BPM=/path/to/lmp, or add --build-bpm to build one in $bpm_dir"
+    fi
+    lmp_r_help=$("$LMP_R" -h 2>/dev/null || true)
+    sed -n '/^Installed packages:/,/^List of individual/p' <<<"$lmp_r_help" | grep -qw BPM \
+        || die "$LMP_R lacks the BPM package"
+    lmp_r_version=$(sed -n 's/^Large-scale Atomic[^-]* - //p' <<<"$lmp_r_help" | head -1)
+    [[ $threads == 1 ]] || command -v mpirun >/dev/null 2>&1 || die "case r runs its LAMMPS ranks with mpirun, which is missing"
 fi
 
 # --- clamdem ---------------------------------------------------------------
@@ -137,10 +207,13 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/compare_lammps.XXXXXX")
 if [[ $keep -eq 0 ]]; then trap 'rm -rf "$work"' EXIT; else echo "keeping $work" >&2; fi
 
 # --- the LAMMPS input ------------------------------------------------------
-write_input() {  # $1 = a|b, $2 = file
+write_input() {  # $1 = a|b|r, $2 = file
     local bonded=$1 f=$2 atom_style="sphere" box_extra=""
     if [[ $bonded == b ]]; then
         atom_style="hybrid sphere bond"
+        box_extra="bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 12"
+    elif [[ $bonded == r ]]; then
+        atom_style="bpm/sphere"
         box_extra="bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 12"
     fi
     cat >"$f" <<EOF
@@ -175,13 +248,28 @@ create_bonds    many all all 1 0.00099 0.00101
 special_bonds   lj/coul 1.0 1.0 1.0
 EOF
     fi
+    if [[ $bonded == r ]]; then
+        cat >>"$f" <<EOF
+# create_bonds needs 1-2 special weights of 0, and a BPM bond style with
+# overlay/pair all weights 1: the bonds are made under a placeholder style.
+bond_style      zero
+bond_coeff      1
+special_bonds   lj/coul 0.0 1.0 1.0
+create_bonds    many all all 1 0.00099 0.00101
+special_bonds   lj/coul 1.0 1.0 1.0
+# k_r = k_s = S pi r^2, k_t = S_t J, k_b = S_n I (J = pi r^4/2, I = J/2),
+# failure limits unused (break no), no damping
+bond_style      bpm/rotational overlay/pair yes break no smooth no
+bond_coeff      1 1.4922565e6 1.4922565e6 0.18653206 0.093266032 1e30 1e30 1e30 1e30 0 0 0 0
+EOF
+    fi
     cat >>"$f" <<EOF
 fix             floor all wall/gran granular hertz/material 3.8e9 0.22 0.28 tangential mindlin NULL 1.0 0.4 damping tsuji zplane 0.0 NULL
 fix             grav all gravity 9.81 vector 0 0 -1
-fix             integ all nve/sphere
+fix             integ all $([[ $bonded == r ]] && echo nve/bpm/sphere || echo nve/sphere)
 velocity        all set 0 0 -5 units box
 compute         zmin all reduce min z
-thermo_style    custom step atoms ke c_zmin $([[ $bonded == b ]] && echo bonds)
+thermo_style    custom step atoms ke c_zmin $([[ $bonded != a ]] && echo bonds)
 thermo_modify   lost error
 thermo          $(( steps > 10 ? steps / 4 : 1 ))
 timestep        1e-7
@@ -192,7 +280,13 @@ EOF
 run_lammps() {  # $1 case, $2 threads, $3 log
     local c=$1 n=$2 log=$3 inp="$work/in.$1"
     [[ -f $inp ]] || write_input "$c" "$inp"
-    if [[ $lmp_par == omp ]]; then
+    if [[ $c == r ]]; then  # the BPM build: MPI ranks
+        if [[ $n -eq 1 ]]; then
+            (cd "$work" && OMP_NUM_THREADS=1 "${pin[@]}" "$LMP_R" -in "$inp" -log none -echo none) >"$log" 2>&1
+        else
+            (cd "$work" && OMP_NUM_THREADS=1 mpirun "${mpi_flags[@]}" -np "$n" "$LMP_R" -in "$inp" -log none -echo none) >"$log" 2>&1
+        fi
+    elif [[ $lmp_par == omp ]]; then
         (cd "$work" && OMP_NUM_THREADS=$n "${pin[@]}" "$LMP" -sf omp -pk omp "$n" -in "$inp" -log none -echo none) >"$log" 2>&1
     elif [[ $n -eq 1 ]]; then  # one rank: as a serial user runs it, without mpirun
         (cd "$work" && OMP_NUM_THREADS=1 "${pin[@]}" "$LMP" -in "$inp" -log none -echo none) >"$log" 2>&1
@@ -210,7 +304,8 @@ kv() {  # value of key $1 in the line $2
 }
 
 echo "clamdem: $CLAMDEM_EXE"
-echo "lammps:  $LMP, $lmp_version, parallel: $([[ $lmp_par == omp ]] && echo "OPENMP package (-sf omp -pk omp N)" || echo "MPI ranks (mpirun -np N; one rank without mpirun), no OPENMP package")"
+[[ -n $LMP_A ]] && echo "lammps:  $LMP_A, $lmp_version, parallel: $([[ $lmp_par == omp ]] && echo "OPENMP package (-sf omp -pk omp N)" || echo "MPI ranks (mpirun -np N; one rank without mpirun), no OPENMP package")"
+[[ -n $LMP_R ]] && echo "lammps (case r): $LMP_R, $lmp_r_version, MPI ranks"
 echo "machine: $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 echo "steps:   $steps, $repeat run(s) per tool, alternating; medians and best"
 echo "pinning: $([[ $pin_cpus -gt 1 ]] && echo "one-thread run r of both tools on CPU (r-1) mod $pin_cpus (taskset)" || echo "none")"
@@ -233,12 +328,13 @@ for c in $(grep -o . <<<"$cases"); do
                 pin=(taskset -c "$cpu") where="  cpu $cpu"
             fi
             log="$work/clamdem.$c.$n.$r.log"
-            if ! OMP_NUM_THREADS=$n "${pin[@]}" "$CLAMDEM_EXE" bench --case "$c" --threads "$n" --steps "$steps" >"$log" 2>&1; then
+            cc=$c; [[ $c == r ]] && cc=b  # clamdem's bonded case
+            if ! OMP_NUM_THREADS=$n "${pin[@]}" "$CLAMDEM_EXE" bench --case "$cc" --threads "$n" --steps "$steps" >"$log" 2>&1; then
                 echo "compare_lammps.sh: clamdem bench failed:" >&2
                 cat "$log" >&2
                 exit 1
             fi
-            l=$(grep "^case=$c threads=$n " "$log" | tail -1)
+            l=$(grep "^case=$cc threads=$n " "$log" | tail -1)
             [[ -n $l ]] || { echo "compare_lammps.sh: no key=value line in clamdem's output:" >&2; cat "$log" >&2; exit 1; }
             cwalls+=("$(kv wall_s "$l")")
             if [[ -z $cline ]] || awk -v x="$(kv wall_s "$l")" -v y="$(kv wall_s "$cline")" 'BEGIN{exit !(x < y)}'; then
@@ -265,20 +361,20 @@ for c in $(grep -o . <<<"$cases"); do
         lmed=$(median "${lwalls[@]}")
         cps=$(awk -v a="$(kv particles "$cline")" -v s="$steps" -v t="$cmed" 'BEGIN{printf "%.3e", a*s/t}')
         cbps=""
-        [[ $c == b ]] && cbps=$(awk -v b="$(kv bonds "$cline")" -v s="$steps" -v t="$cmed" 'BEGIN{printf "%.3e", b*s/t}')
+        [[ $c != a ]] && cbps=$(awk -v b="$(kv bonds "$cline")" -v s="$steps" -v t="$cmed" 'BEGIN{printf "%.3e", b*s/t}')
         cwall=$cmed
         [[ $latoms -eq 20000 ]] || { echo "compare_lammps.sh: LAMMPS has $latoms atoms, not 20000" >&2; exit 1; }
         lbonds=0
-        [[ $c == b ]] && lbonds=$(sed -n 's/^Added \([0-9]*\) bonds.*/\1/p' "$llog" | head -1)
+        [[ $c != a ]] && lbonds=$(sed -n 's/^Added \([0-9]*\) bonds.*/\1/p' "$llog" | head -1)
         echo "  lammps  $loop"
         # Last thermo line (step atoms ke zmin [bonds]) as a sanity check.
         last=$(awk '/^ *Step /{t=1; next} /^Loop time/{t=0} t && $1 ~ /^[0-9]+$/ {l=$0} END{print l}' "$llog")
-        echo "  lammps  last thermo (step atoms ke zmin$([[ $c == b ]] && echo " bonds")): $last"
+        echo "  lammps  last thermo (step atoms ke zmin$([[ $c != a ]] && echo " bonds")): $last"
         lps=$(awk -v a="$latoms" -v s="$lsteps" -v t="$lmed" 'BEGIN{printf "%.3e", a*s/t}')
         ratio=$(awk -v x="$lmed" -v y="$cmed" 'BEGIN{printf "%.3f", x/y}')
         ratio_best=$(awk -v x="$lwall" -v y="$cbest" 'BEGIN{printf "%.3f", x/y}')
-        line="case=$c threads=$n steps=$steps repeat=$repeat clamdem_wall_s=$cwall clamdem_best_s=$cbest clamdem_particle_steps_per_s=$cps lammps_wall_s=$lmed lammps_best_s=$lwall lammps_procs=$lprocs lammps_parallel=$lmp_par lammps_particle_steps_per_s=$lps"
-        if [[ $c == b ]]; then
+        line="case=$c threads=$n steps=$steps repeat=$repeat clamdem_wall_s=$cwall clamdem_best_s=$cbest clamdem_particle_steps_per_s=$cps lammps_wall_s=$lmed lammps_best_s=$lwall lammps_procs=$lprocs lammps_parallel=$([[ $c == r ]] && echo mpi || echo $lmp_par) lammps_particle_steps_per_s=$lps"
+        if [[ $c != a ]]; then
             lbps=$(awk -v b="$lbonds" -v s="$lsteps" -v t="$lmed" 'BEGIN{printf "%.3e", b*s/t}')
             line+=" clamdem_bond_updates_per_s=$cbps lammps_bonds=$lbonds lammps_bond_updates_per_s=$lbps"
         fi
