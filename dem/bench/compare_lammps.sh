@@ -140,7 +140,7 @@ if command -v mpirun >/dev/null 2>&1 && mpirun --version 2>&1 | grep -q "Open MP
 fi
 
 # --- LAMMPS with the BPM package (case r) ----------------------------------
-bpm_dir=${XDG_CACHE_HOME:-$HOME/.cache}/clamfoam/lammps-bpm
+bpm_dir=${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/clamfoam/lammps-bpm
 # Debian 13 (trixie)'s source package; the pool keeps it while a suite uses
 # it (if it is gone, build any LAMMPS with BPM and set LMP_BPM).
 bpm_version=20250204+dfsg.1
@@ -182,6 +182,7 @@ if [[ $cases == *r* ]]; then
     sed -n '/^Installed packages:/,/^List of individual/p' <<<"$lmp_r_help" | grep -qw BPM \
         || die "$LMP_R lacks the BPM package"
     lmp_r_version=$(sed -n 's/^Large-scale Atomic[^-]* - //p' <<<"$lmp_r_help" | head -1)
+    [[ -n $lmp_r_version ]] || lmp_r_version="unknown version"
     [[ $threads == 1 ]] || command -v mpirun >/dev/null 2>&1 || die "case r runs its LAMMPS ranks with mpirun, which is missing"
 fi
 
@@ -258,7 +259,9 @@ special_bonds   lj/coul 0.0 1.0 1.0
 create_bonds    many all all 1 0.00099 0.00101
 special_bonds   lj/coul 1.0 1.0 1.0
 # k_r = k_s = S pi r^2, k_t = S_t J, k_b = S_n I (J = pi r^4/2, I = J/2),
-# failure limits unused (break no), no damping
+# failure limits unused (break no), no damping. LAMMPS warns that the
+# communication cutoff (1.05 mm) is below its bond-length estimate (1.55 mm):
+# the bonds stay near 1 mm, and a bond partner out of reach stops the run.
 bond_style      bpm/rotational overlay/pair yes break no smooth no
 bond_coeff      1 1.4922565e6 1.4922565e6 0.18653206 0.093266032 1e30 1e30 1e30 1e30 0 0 0 0
 EOF

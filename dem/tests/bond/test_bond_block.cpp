@@ -51,6 +51,9 @@ TEST_CASE("Bond block: the paired gather gives the lane-by-lane copy to the bit"
             }
         }
         // Nothing beyond lane m is written.
-        for (int j = m; j < kBlock; ++j) CHECK((s.d[0][j] == 0.0 && s.wb[2][j] == 0.0));
+        for (int j = m; j < kBlock; ++j)
+            for (int c = 0; c < 3; ++c)
+                CHECK((s.d[c][j] == 0.0 && s.va[c][j] == 0.0 && s.vb[c][j] == 0.0 && s.wa[c][j] == 0.0
+                       && s.wb[c][j] == 0.0));
     }
 }
