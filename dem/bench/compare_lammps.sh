@@ -22,8 +22,8 @@
 #      Debian 12's LAMMPS (29 Sep 2021) has no BPM package (it came in
 #      4May2022), so case r needs another lmp: $LMP_BPM, else the one that
 #      --build-bpm builds (LAMMPS 4Feb2025 from Debian 13's source package,
-#      packages GRANULAR, MOLECULE and BPM, -O3, MPI; about 5 min on 2
-#      cores) under ${XDG_CACHE_HOME:-~/.cache}/clamfoam/lammps-bpm.
+#      packages GRANULAR, MOLECULE and BPM, -O3 -march=native (as
+#      clamdem's kernels), MPI; about 5 min on 2 cores) under ${XDG_CACHE_HOME:-~/.cache}/clamfoam/lammps-bpm.
 #
 # LAMMPS mapping: pair_style granular, hertz/material E e nu with damping
 # tsuji (the normal coefficient is then the restitution e = 0.22), tangential
@@ -161,7 +161,8 @@ build_lmp_bpm() {
     mkdir -p "$bpm_dir/src" "$bpm_dir/build"
     tar xJf "$bpm_dir/$src" -C "$bpm_dir/src" --strip-components 1
     (cd "$bpm_dir/build" \
-        && cmake "$bpm_dir/src/cmake" -DCMAKE_BUILD_TYPE=Release -DPKG_GRANULAR=on -DPKG_BPM=on -DPKG_MOLECULE=on \
+        && cmake "$bpm_dir/src/cmake" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-march=native \
+                 -DPKG_GRANULAR=on -DPKG_BPM=on -DPKG_MOLECULE=on \
                  -DBUILD_MPI=on -DBUILD_OMP=off -DBUILD_SHARED_LIBS=off \
         && make -j"$(nproc)") >"$bpm_dir/build.log" 2>&1 || die "the LAMMPS build failed: see $bpm_dir/build.log"
     cp "$bpm_dir/build/lmp" "$bpm_dir/lmp"
