@@ -19,23 +19,23 @@ void gather_kinematics(BondBlock& s, int m, const std::uint32_t* a, const std::u
 #if defined(__SSE2__)
     // Lanes j and j + 1: (x, y) of each particle in one load, the two x and
     // the two y paired by an unpack, each pair in one store; z by halves.
-    auto pair = [&](const double* p0, const double* p1, double (*out)[kBlock]) {
-        const __m128d u = _mm_loadu_pd(p0), t = _mm_loadu_pd(p1);
+    auto z2 = [](const double* p0, const double* p1) { return _mm_loadh_pd(_mm_load_sd(p0 + 2), p1 + 2); };
+    auto store = [&](__m128d u, __m128d t, __m128d z, double (*out)[kBlock]) {
         _mm_storeu_pd(&out[0][j], _mm_unpacklo_pd(u, t));
         _mm_storeu_pd(&out[1][j], _mm_unpackhi_pd(u, t));
-        _mm_storeu_pd(&out[2][j], _mm_loadh_pd(_mm_load_sd(p0 + 2), p1 + 2));
+        _mm_storeu_pd(&out[2][j], z);
+    };
+    auto pair = [&](const double* p0, const double* p1, double (*out)[kBlock]) {
+        store(_mm_loadu_pd(p0), _mm_loadu_pd(p1), z2(p0, p1), out);
     };
     for (; j + 1 < m; j += 2) {
         const std::size_t a0 = 3 * static_cast<std::size_t>(a[j]), a1 = 3 * static_cast<std::size_t>(a[j + 1]);
         const std::size_t b0 = 3 * static_cast<std::size_t>(b[j]), b1 = 3 * static_cast<std::size_t>(b[j + 1]);
         // d = x_b - x_a, component by component (the subtractions of the
         // lane-by-lane copy).
-        const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(x + b0), _mm_loadu_pd(x + a0));
-        const __m128d d1 = _mm_sub_pd(_mm_loadu_pd(x + b1), _mm_loadu_pd(x + a1));
-        _mm_storeu_pd(&s.d[0][j], _mm_unpacklo_pd(d0, d1));
-        _mm_storeu_pd(&s.d[1][j], _mm_unpackhi_pd(d0, d1));
-        _mm_storeu_pd(&s.d[2][j], _mm_sub_pd(_mm_loadh_pd(_mm_load_sd(x + b0 + 2), x + b1 + 2),
-                                             _mm_loadh_pd(_mm_load_sd(x + a0 + 2), x + a1 + 2)));
+        store(_mm_sub_pd(_mm_loadu_pd(x + b0), _mm_loadu_pd(x + a0)),
+              _mm_sub_pd(_mm_loadu_pd(x + b1), _mm_loadu_pd(x + a1)),
+              _mm_sub_pd(z2(x + b0, x + b1), z2(x + a0, x + a1)), s.d);
         pair(v + a0, v + a1, s.va);
         pair(v + b0, v + b1, s.vb);
         pair(w + a0, w + a1, s.wa);
