@@ -166,6 +166,8 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
     const double* X = flat(p.x);
     const double* V = flat(p.v);
     const double* W = flat(p.omega);
+    const double* const radius = p.radius.data();
+    const bool one_type = types.size() == 1;
     constexpr int kBlock = bond_kernel::kBlock;
     const long nblk = (nb + kBlock - 1) / kBlock;
     // A load for a particle that an earlier part owns: kept, in order, for
@@ -201,18 +203,34 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             bond_kernel::gather_kinematics(s, m, &bonds.a[k0], &bonds.b[k0], X, V, W);
             for (int j = 0; j < m; ++j) {
                 const Index ia = bonds.a[k0 + j], ib = bonds.b[k0 + j];
-                const TypeConstants& t = tc[bonds.type[k0 + j]];
-                s.ra[j] = p.radius[ia];
-                s.rb[j] = p.radius[ib];
-                s.Sn[j] = t.Sn;
-                s.St[j] = t.St;
-                s.zeta[j] = t.zeta;
-                s.inv_sig[j] = t.inv_sig;
-                s.inv_tau[j] = t.inv_tau;
-                s.live[j] = bonds.broken[k0 + j] ? 0.0 : 1.0;
+                s.ra[j] = radius[ia];
+                s.rb[j] = radius[ib];
                 if (any_damping) {
                     s.ms[j] = p.mass[ia] * p.mass[ib] / (p.mass[ia] + p.mass[ib]);
                     s.ins[j] = p.inertia[ia] * p.inertia[ib] / (p.inertia[ia] + p.inertia[ib]);
+                }
+            }
+            const std::uint8_t* const broken = &bonds.broken[k0];
+#pragma omp simd
+            for (int j = 0; j < m; ++j) s.live[j] = broken[j] ? 0.0 : 1.0;
+            // The type's constants: one type is a fill.
+            if (one_type) {
+#pragma omp simd
+                for (int j = 0; j < m; ++j) {
+                    s.Sn[j] = tc[0].Sn;
+                    s.St[j] = tc[0].St;
+                    s.zeta[j] = tc[0].zeta;
+                    s.inv_sig[j] = tc[0].inv_sig;
+                    s.inv_tau[j] = tc[0].inv_tau;
+                }
+            } else {
+                for (int j = 0; j < m; ++j) {
+                    const TypeConstants& t = tc[bonds.type[k0 + j]];
+                    s.Sn[j] = t.Sn;
+                    s.St[j] = t.St;
+                    s.zeta[j] = t.zeta;
+                    s.inv_sig[j] = t.inv_sig;
+                    s.inv_tau[j] = t.inv_tau;
                 }
             }
             const bond_kernel::HistoryColumns h = history_from(bonds, k0);
@@ -220,7 +238,13 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             bond_kernel::increment_and_load(s, m, h, &bonds.radius[k0], dt, abs_tension, any_damping);
             // The strengths with their modifiers, and breakage (on the state
             // before this update, which store_history then overwrites).
-            for (int j = 0; j < m; ++j) {
+            // Without modifiers, a vector test finds the blocks where no bond breaks.
+            int breaking = scatter || any_rate;
+            if (!breaking) {
+#pragma omp simd reduction(| : breaking)
+                for (int j = 0; j < m; ++j) breaking |= (s.live[j] > 0.0) & (s.u[j] >= 1.0);
+            }
+            for (int j = 0; breaking && j < m; ++j) {
                 if (!(s.live[j] > 0.0)) continue;
                 const long k = k0 + j;
                 if (scatter || any_rate) {
