@@ -214,24 +214,18 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
 #pragma omp simd
             for (int j = 0; j < m; ++j) s.live[j] = broken[j] ? 0.0 : 1.0;
             // The type's constants: one type is a fill.
+            auto put = [&s](int j, const TypeConstants& t) {
+                s.Sn[j] = t.Sn;
+                s.St[j] = t.St;
+                s.zeta[j] = t.zeta;
+                s.inv_sig[j] = t.inv_sig;
+                s.inv_tau[j] = t.inv_tau;
+            };
             if (one_type) {
 #pragma omp simd
-                for (int j = 0; j < m; ++j) {
-                    s.Sn[j] = tc[0].Sn;
-                    s.St[j] = tc[0].St;
-                    s.zeta[j] = tc[0].zeta;
-                    s.inv_sig[j] = tc[0].inv_sig;
-                    s.inv_tau[j] = tc[0].inv_tau;
-                }
+                for (int j = 0; j < m; ++j) put(j, tc[0]);
             } else {
-                for (int j = 0; j < m; ++j) {
-                    const TypeConstants& t = tc[bonds.type[k0 + j]];
-                    s.Sn[j] = t.Sn;
-                    s.St[j] = t.St;
-                    s.zeta[j] = t.zeta;
-                    s.inv_sig[j] = t.inv_sig;
-                    s.inv_tau[j] = t.inv_tau;
-                }
+                for (int j = 0; j < m; ++j) put(j, tc[bonds.type[k0 + j]]);
             }
             const bond_kernel::HistoryColumns h = history_from(bonds, k0);
             bond_kernel::carry_history(s, m, h, dt);
