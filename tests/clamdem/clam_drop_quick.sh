@@ -7,7 +7,8 @@
 #          one-layer shell is not closed, and the build warns), files written;
 #   drop:  impulse = momentum change + gravity impulse (1e-3), impulse =
 #          m v0 (1 + e_eff) (2 %), v0 = sqrt(2 g h), a measured peak below
-#          the raw peak, result files written.
+#          the raw peak, result files written; a too-large time step is
+#          refused with the file, line and key.
 cd "${0%/*}" || exit 1
 repo=$(cd ../.. && pwd -P)
 # shellcheck source=../../etc/bashrc
@@ -45,4 +46,15 @@ below measured_over_raw "$(awk -v a="$(num "$d" measured_N)" -v b="$(num "$d" ra
 for f in force.csv measured.csv gauge.csv breaks.csv force.svg measured.svg particles.pvd bonds.pvd case.yaml drop.yaml; do
     [ -s "$run/quick/$f" ] && echo "ok   drop file $f" || { echo "FAIL missing drop file $f"; fail=1; }
 done
+# A time step above the guard's limit is refused, naming drop.yaml's line
+# and key; with time.allow_unsafe it runs and warns.
+{ cat "$run/drop.yaml"; echo "time: {step: 1.0e-5}"; } > "$run/drop_dt.yaml"
+line=$(grep -n '^time:' "$run/drop_dt.yaml" | cut -d: -f1)
+if clamdem drop "$run/drop_dt.yaml" --output "$run/dt_refused" > "$run/log.drop_dt" 2>&1; then
+    echo "FAIL a time step of 1e-5 s was not refused"; fail=1
+elif grep -q "drop_dt.yaml:$line: time.step = 1e-05 s exceeds the allowed" "$run/log.drop_dt"; then
+    echo "ok   a too-large time step is refused at drop_dt.yaml:$line: time.step"
+else
+    cat "$run/log.drop_dt"; echo "FAIL the refusal does not name drop_dt.yaml:$line: time.step"; fail=1
+fi
 exit $fail

@@ -9,7 +9,8 @@
 //   gap: 0.2e-3                     m, clearance above the plate at t = 0
 //   settle_time: 2e-4               s after separation
 //   max_time: 3e-3                  s
-//   time: {step: 0}                 s; 0: the largest step the guard allows
+//   time: {step: 0}                 s; 0: the largest step the guard allows; a larger one
+//                                   is refused unless time.allow_unsafe: true (it warns)
 //   force_interval: 1e-6            s, recording interval of the plate force
 //   fracture: {crack_length: 3e-3}  m
 //   plate: {material: stainless_steel,
@@ -81,6 +82,7 @@ struct DropInput {
     std::filesystem::path model, out_dir;
     experiments::DropSettings s;
     double time_step = 0, vtk_interval = 0;
+    std::string time_step_where;  // file:line: time.step, for the time-step guard
     int threads = 0;
     std::string physics_override, resolved;
 };
@@ -102,8 +104,10 @@ DropInput read_input(const std::filesystem::path& file)
     s.max_time = top.get("max_time", s.max_time, 0, 100, true);
     {
         const io::YamlNode t = top.section("time");
-        t.keys({"step"});
+        t.keys({"step", "allow_unsafe"});
         in.time_step = t.get("step", 0.0, 0, 1e-2);
+        s.allow_unsafe_time_step = t.get_bool("allow_unsafe", false);
+        if (t.has("step")) in.time_step_where = t.child("step").where();
     }
     s.force_interval = top.get("force_interval", s.force_interval, 0, 1e-2, true);
     {
@@ -269,6 +273,7 @@ int cmd_drop(int argc, char** argv)
     if (auto_dt) dt = 1e-12;
     Simulation sim;
     io::load_case(experiments::write_drop_case(model, s, in.physics_override, dt, dir), sim);
+    if (!auto_dt) sim.settings.time_step_source = in.time_step_where;  // the step is the user's
     sim.initialise();
     const TimeStepReport tr = sim.time_step_report();
     if (auto_dt) {

@@ -223,6 +223,7 @@ std::filesystem::path write_drop_case(const clam::ClamModel& m, const DropSettin
     c["gravity"] = std::vector<double>{0, 0, -9.81};
     c["time"]["step"] = time_step;
     c["time"]["end"] = s.max_time;
+    if (s.allow_unsafe_time_step) c["time"]["allow_unsafe"] = true;
     c["output"]["directory"] = ".";
     YAML::Emitter em;
     em.SetDoublePrecision(17);

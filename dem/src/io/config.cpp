@@ -231,7 +231,9 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     RunSettings rs;
     const Ctx t = required(top, "time");
     t.keys({"step", "end", "safety_factor", "allow_unsafe", "orientation"});
-    sim.settings.time_step = required(t, "step").num(0, 1, true);
+    const Ctx step = required(t, "step");
+    sim.settings.time_step = step.num(0, 1, true);
+    sim.settings.time_step_source = step.where();
     rs.end_time = required(t, "end").num(0, 1e9, true);
     sim.settings.safety_factor = opt_num(t, "safety_factor", 0.5, 0, 1, true);
     sim.settings.allow_unsafe_time_step = t.has("allow_unsafe") ? t.child("allow_unsafe").boolean() : false;

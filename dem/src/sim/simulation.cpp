@@ -303,8 +303,9 @@ TimeStepReport Simulation::time_step_report() const
 void Simulation::check_time_step() const
 {
     const double dt = settings.time_step;
+    const std::string key = settings.time_step_source.empty() ? "time.step" : settings.time_step_source;
     if (!(dt > 0.0) || !std::isfinite(dt))
-        throw InputError("time.step = " + fmt(dt) + " s is outside the accepted range (0, inf)");
+        throw InputError(key + " = " + fmt(dt) + " s is outside the accepted range (0, inf)");
     if (!(settings.safety_factor > 0.0 && settings.safety_factor <= 1.0))
         throw InputError("time.safety_factor = " + fmt(settings.safety_factor) + " is outside (0, 1]");
     const TimeStepReport r = time_step_report();
@@ -312,7 +313,7 @@ void Simulation::check_time_step() const
     const TimeStepLimit& lim = r.limiting == "Rayleigh time step" ? r.rayleigh
                                : r.limiting == "translational bond limit" ? r.bond_translational
                                                                            : r.bond_rotational;
-    const std::string msg = "time.step = " + fmt(dt) + " s exceeds the allowed " + fmt(r.allowed) + " s = "
+    const std::string msg = key + " = " + fmt(dt) + " s exceeds the allowed " + fmt(r.allowed) + " s = "
                             + fmt(r.safety_factor) + " x the " + r.limiting + " " + fmt(lim.value)
                             + " s, set by " + lim.set_by;
     if (!settings.allow_unsafe_time_step)

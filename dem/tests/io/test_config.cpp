@@ -90,7 +90,8 @@ TEST_CASE("Bad case files give errors with file, line and key", "[io][config]")
     SECTION("a time step too large")
     {
         const auto m = err(replace(good, "step: 1.0e-7", "step: 1.0e-5"));
-        CHECK_THAT(m, Catch::Contains("time.step") && Catch::Contains("Rayleigh") && Catch::Contains("material 'shell'"));
+        CHECK_THAT(m, Catch::Contains("clamdem_cfg_") && Catch::Contains(":12: time.step = 1e-05 s exceeds")
+                          && Catch::Contains("Rayleigh") && Catch::Contains("material 'shell'"));
     }
     SECTION("missing required key")
     {

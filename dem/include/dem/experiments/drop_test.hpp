@@ -86,6 +86,7 @@ struct DropSettings {
     double tilt_azimuth = 0;           ///< tilt.azimuth, degrees, [0, 360)
     MeasurementChain chain;
     bool dissipation_tally = true;     ///< output.dissipation_tally (below)
+    bool allow_unsafe_time_step = false;  ///< time.allow_unsafe: a step above the guard's limit warns
 };
 
 /// Rotation of the model for an orientation name; InputError lists the names.
