@@ -6,6 +6,8 @@
 #   - energy accounting: dissipated energy >= 0 and below the initial
 #     kinetic energy of the fall (0.5 m v^2 of the slab);
 #   - ParaView series and checkpoint written;
+#   - a run restarted twice from one checkpoint ends with the uninterrupted
+#     run's series.csv, checkpoint and peak plate force;
 #   - `clamdem run --check`: the allowed step (0.5 x the rotational bond
 #     limit) and exit 3 for a step above it.
 cd "${0%/*}" || exit 1
@@ -41,4 +43,18 @@ if awk -v d="$diss" -v k="$ke0" 'BEGIN{exit !(d>=0 && d<k)}'; then echo "ok   di
 for f in particles.pvd bonds.pvd series.csv checkpoint.bin resolved.yaml; do
     [ -s "$run/quick/$f" ] || { echo "FAIL missing $f"; fail=1; }
 done
+# Restart: a run to 2.5e-5 s, continued from its checkpoint to 5e-5 s, then
+# continued again from the same checkpoint (as after a crash past it), ends
+# with the uninterrupted run's series.csv, checkpoint and peak, to the byte.
+r=$run/restart
+clamdem run "$run/case.yaml" --end 2.5e-5 --output "$r" > "$run/log.r0" 2>&1 && cp "$r/checkpoint.bin" "$run/ck25.bin" \
+    && clamdem run "$run/case.yaml" --end 5.0e-5 --output "$r" --restart "$run/ck25.bin" > "$run/log.r1" 2>&1 \
+    && clamdem run "$run/case.yaml" --end 5.0e-5 --output "$r" --restart "$run/ck25.bin" > "$run/log.r2" 2>&1 \
+    || { cat "$run"/log.r*; echo "FAIL: the restarted runs"; fail=1; }
+cmp -s "$run/quick/series.csv" "$r/series.csv" && echo "ok   restarted twice: series.csv is the uninterrupted run's" \
+    || { echo "FAIL restarted series.csv differs from the uninterrupted run's"; fail=1; }
+cmp -s "$run/quick/checkpoint.bin" "$r/checkpoint.bin" && echo "ok   restarted twice: the final checkpoint is the uninterrupted run's" \
+    || { echo "FAIL restarted checkpoint differs"; fail=1; }
+check restarted_peak_wall_force_N "$(num "$r/summary.json" peak_wall_force_N)" "$(num "$s" peak_wall_force_N)" 0
+check restarted_peak_time_s "$(num "$r/summary.json" peak_wall_force_time_s)" "$(num "$s" peak_wall_force_time_s)" 0
 exit $fail

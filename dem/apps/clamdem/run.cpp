@@ -113,7 +113,8 @@ int cmd_run(int argc, char** argv)
         for (const char* c : {"_Fx_N", "_Fy_N", "_Fz_N", "_Tx_Nm", "_Ty_Nm", "_Tz_Nm"}) cols.push_back(w + c);
     io::CsvSeries series(dir / "series.csv", cols, !restart.empty());
     io::PvdSeries pvd_p(dir / "particles.pvd", !restart.empty()), pvd_b(dir / "bonds.pvd", !restart.empty());
-    if (!restart.empty()) {
+    if (!restart.empty()) {  // the rows and frames after the checkpoint come again
+        series.drop_after(sim.time());
         pvd_p.drop_after(sim.time());
         pvd_b.drop_after(sim.time());
     }
@@ -157,7 +158,7 @@ int cmd_run(int argc, char** argv)
     auto last_print = loop0;
     // Runs of steps up to the next output (at most 100 steps, for the
     // progress line), with advance(): the same bits as step by step.
-    sim.reset_wall_peaks();
+    if (restart.empty()) sim.reset_wall_peaks();  // a restart continues the checkpoint's peaks
     auto next_multiple = [](long s, long every) { return (s / every + 1) * every; };
     for (long k = 0; k < total;) {
         const long s0 = sim.step_index();

@@ -1,6 +1,7 @@
 #include "dem/io/config.hpp"
 
 #include "dem/io/csv.hpp"
+#include "dem/io/errors.hpp"
 #include "dem/io/stl.hpp"
 #include "dem/io/yaml_node.hpp"
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -38,28 +40,58 @@ std::pair<int, int> read_pair(const Ctx& c, const MaterialTable& mats)
     return {mats.require(p.item(0).str(), p.where()), mats.require(p.item(1).str(), p.where())};
 }
 
+std::string fmt_num(double v)
+{
+    std::ostringstream o;
+    o.precision(17);
+    o << v;
+    return o.str();
+}
+
 void read_particles_file(const Ctx& c, const std::filesystem::path& file, double rc_factor, Simulation& sim)
 {
-    const CsvRecords rows(file);
+    std::unique_ptr<CsvRecords> read;
+    try {
+        read = std::make_unique<CsvRecords>(file);
+    } catch (const IoError& e) {
+        c.fail(e.what());
+    }
+    const CsvRecords& rows = *read;
+    std::map<Id, std::string> first_row;  // id -> file:line, for duplicates
     for (const char* need : {"id", "material", "x", "y", "z", "radius"})
         if (!rows.has(need)) c.fail("particle file " + file.string() + " has no column '" + need + "'");
     for (std::size_t r = 0; r < rows.size(); ++r) {
-        auto num = [&](const char* name) { return rows.number(r, name); };
         const std::string here = rows.where(r);
+        // Every number finite: a NaN or inf here would stop the run later,
+        // far from its cause.
+        auto num = [&](const char* name) {
+            const double v = rows.number(r, name);
+            if (!std::isfinite(v))
+                throw InputError(here + ": column '" + name + "': " + rows.text(r, name) + " is not a finite number");
+            return v;
+        };
+        auto whole = [&](const char* name, double lo, double hi) {
+            const double v = num(name);
+            if (!(v >= lo && v <= hi && v == std::floor(v)))
+                throw InputError(here + ": column '" + name + "' must be a whole number in [" + fmt_num(lo) + ", "
+                                 + fmt_num(hi) + "], got " + rows.text(r, name));
+            return v;
+        };
         const int mat = sim.materials.require(rows.text(r, "material"), here);
         const double rad = num("radius");
         if (!(rad > 0)) throw InputError(here + ": radius " + rows.text(r, "radius") + " m is outside (0, inf)");
         const double rc = rows.has("contact_radius") ? num("contact_radius") : rc_factor * rad;
-        const Index i = sim.particles.add(static_cast<Id>(num("id")), mat, Vec3(num("x"), num("y"), num("z")), rad, rc);
+        if (!(rc >= rad))
+            throw InputError(here + ": column 'contact_radius': " + rows.text(r, "contact_radius")
+                             + " m must be >= the radius " + rows.text(r, "radius") + " m");
+        const Id id = static_cast<Id>(whole("id", 0, 9007199254740992.0));  // 2^53: exact in a double
+        const auto [seen, fresh] = first_row.emplace(id, here);
+        if (!fresh) throw InputError(here + ": particle id " + rows.text(r, "id") + " is used twice (also at " + seen->second + ")");
+        const Index i = sim.particles.add(id, mat, Vec3(num("x"), num("y"), num("z")), rad, rc);
         if (rows.has("vx")) sim.particles.v[i] = Vec3(num("vx"), num("vy"), num("vz"));
-        if (rows.has("region")) sim.particles.region[i] = static_cast<int>(num("region"));
-        if (rows.has("fixed")) sim.particles.fixed[i] = num("fixed") != 0.0;
-        if (rows.has("body")) {
-            const double b = num("body");
-            if (!(b >= 0 && b <= 1e9 && b == std::floor(b)))
-                throw InputError(here + ": column 'body' must be a whole number in [0, 1e9], got " + rows.text(r, "body"));
-            sim.particles.body[i] = static_cast<int>(b);
-        }
+        if (rows.has("region")) sim.particles.region[i] = static_cast<int>(whole("region", -1, 1e6));
+        if (rows.has("fixed")) sim.particles.fixed[i] = whole("fixed", 0, 1) != 0.0;
+        if (rows.has("body")) sim.particles.body[i] = static_cast<int>(whole("body", 0, 1e9));
     }
 }
 
@@ -86,6 +118,8 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     if (!mats.node().IsMap() || mats.node().size() == 0) mats.fail("expected at least one named material");
     for (const auto& kv : mats.node()) {
         const std::string name = kv.first.as<std::string>();
+        if (sim.materials.find(name) >= 0)
+            Ctx(fname, kv.first, "materials." + name).fail("material '" + name + "' is defined twice");
         const Ctx m = mats.child(name);
         m.keys({"density", "shear_modulus", "poisson_ratio"});
         Material mat{name, required(m, "density").num(0, 1e5, true), required(m, "shear_modulus").num(0, 1e15, true),
@@ -99,6 +133,8 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
         const Ctx c = inter.item(k);
         c.keys({"pair", "restitution", "static_friction", "rolling_friction"});
         const auto [a, b] = read_pair(c, sim.materials);
+        if (sim.materials.has_interaction(a, b))
+            c.fail("the pair [" + sim.materials[a].name + ", " + sim.materials[b].name + "] is given twice");
         sim.materials.set_interaction(a, b, Interaction{required(c, "restitution").num(0, 1, true),
                                                         required(c, "static_friction").num(0, 10),
                                                         required(c, "rolling_friction").num(0, 10)});
@@ -161,6 +197,7 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
         if (p.has("file")) read_particles_file(p.child("file"), base / p.child("file").str(), rcf, sim);
         if (p.has("blocks")) {
             const Ctx bl = p.child("blocks");
+            if (!bl.is_sequence()) bl.fail("expected a list of blocks");
             Id next = 1;
             for (Id id : sim.particles.id) next = std::max(next, id + 1);
             for (std::size_t k = 0; k < bl.node().size(); ++k) {
@@ -170,15 +207,12 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
                 const double r = required(c, "radius").num(0, 10, true);
                 const double a = required(c, "spacing").num(0, 100, true);
                 const Vec3 o = required(c, "origin").vec3();
-                const Vec3 n = required(c, "counts").vec3();
+                const Ctx cn = required(c, "counts");
+                if (!cn.is_sequence() || cn.size() != 3) cn.fail("expected a list of three whole numbers [nx, ny, nz]");
+                const Vec3 n(cn.item(0).integer(1, 1000000), cn.item(1).integer(1, 1000000), cn.item(2).integer(1, 1000000));
                 const Vec3 v = c.has("velocity") ? c.child("velocity").vec3() : Vec3::Zero();
-                const int region = c.has("region") ? static_cast<int>(c.child("region").num(-1, 1e6)) : -1;
-                int body = 0;
-                if (c.has("body")) {
-                    const double b = c.child("body").num(0, 1e9);
-                    if (b != std::floor(b)) c.child("body").fail("expected a whole number");
-                    body = static_cast<int>(b);
-                }
+                const int region = c.has("region") ? static_cast<int>(c.child("region").integer(-1, 1000000)) : -1;
+                const int body = c.has("body") ? static_cast<int>(c.child("body").integer(0, 1000000000)) : 0;
                 for (int iz = 0; iz < static_cast<int>(n.z()); ++iz)
                     for (int iy = 0; iy < static_cast<int>(n.y()); ++iy)
                         for (int ix = 0; ix < static_cast<int>(n.x()); ++ix) {
@@ -189,10 +223,12 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
                         }
             }
         }
+        if (sim.particles.size() == 0) p.fail("the case defines no particles");
     }
     // Walls.
     if (top.has("walls")) {
         const Ctx w = top.child("walls");
+        if (!w.is_sequence()) w.fail("expected a list of walls");
         for (std::size_t k = 0; k < w.node().size(); ++k) {
             const Ctx c = w.item(k);
             const std::string type = required(c, "type").str();
@@ -206,7 +242,13 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
                                                c.has("velocity") ? c.child("velocity").vec3() : Vec3::Zero()});
             } else if (type == "stl") {
                 c.keys({"name", "type", "material", "file", "scale", "translate", "velocity", "angular_velocity"});
-                const TriangleMesh mesh = read_stl(base / required(c, "file").str());
+                const Ctx f = required(c, "file");
+                TriangleMesh mesh;
+                try {
+                    mesh = read_stl(base / f.str());
+                } catch (const IoError& e) {
+                    f.fail(e.what());
+                }
                 const double scale = opt_num(c, "scale", 1.0, 0.0, 1e6, true);
                 const Vec3 tr = c.has("translate") ? c.child("translate").vec3() : Vec3::Zero();
                 MeshWall mw;
@@ -225,6 +267,8 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
             }
         }
     }
+    // Every pair of materials that can meet has an interaction.
+    if (const std::string m = sim.missing_interaction(); !m.empty()) inter.fail(m);
     sim.settings.gravity = top.has("gravity") ? top.child("gravity").vec3() : Vec3(0, 0, -9.81);
     if (!top.has("gravity")) root["gravity"] = std::vector<double>{0, 0, -9.81};
 
@@ -254,7 +298,7 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
         rs.csv_interval = opt_num(o, "csv_interval", rs.end_time / 1000, 0, 1e9, true);
         rs.checkpoint_interval = opt_num(o, "checkpoint_interval", 0.0, 0, 1e9);
     }
-    rs.threads = top.has("threads") ? static_cast<int>(top.child("threads").num(0, 1024)) : 0;
+    rs.threads = top.has("threads") ? static_cast<int>(top.child("threads").integer(0, 1024)) : 0;
     YAML::Emitter em;
     em << root;
     rs.resolved_yaml = std::string(em.c_str()) + "\n";

@@ -1,5 +1,6 @@
 #include "dem/io/csv.hpp"
 
+#include "dem/io/atomic_file.hpp"
 #include "dem/io/errors.hpp"
 
 #include <cerrno>
@@ -234,6 +235,7 @@ void CsvSeries::flush() {
     buffer_.clear();
 }
 
+
 namespace {
 
 // The rows of a CSV file with the line number of each (comments and blank
@@ -355,6 +357,29 @@ double CsvRecords::number(std::size_t row, std::string_view column) const {
 
 std::string CsvRecords::where(std::size_t row) const {
     return path_.string() + ":" + std::to_string(lines_.at(row));
+}
+
+void CsvSeries::drop_after(double time) {
+    flush();
+    std::string kept;
+    {
+        std::ifstream in(path_, std::ios::binary);
+        if (!in) throw IoError(path_.string() + ": cannot open to cut it");
+        std::string line;
+        bool header = true;
+        while (std::getline(in, line)) {
+            // The first field is the time; 17 digits read back to the same double.
+            const std::string first = line.substr(0, line.find(','));
+            double t = 0;
+            if (header || (parse_number(first, t) && t <= time)) kept += line + "\n";
+            header = false;
+        }
+    }
+    write_file_atomic(path_, kept);
+    // The descriptor still names the old file: open the new one.
+    ::close(fd_);
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd_ < 0) throw IoError(path_.string() + ": cannot open: " + std::strerror(errno));
 }
 
 } // namespace dem::io

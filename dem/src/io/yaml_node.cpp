@@ -65,9 +65,13 @@ YamlNode YamlNode::required(const std::string& key) const
 void YamlNode::keys(std::initializer_list<const char*> valid) const
 {
     if (!node_.IsMap()) fail("expected a mapping of keys");
-    std::set<std::string> ok(valid.begin(), valid.end());
+    std::set<std::string> ok(valid.begin(), valid.end()), seen;
     for (const auto& kv : node_) {
         const std::string k = kv.first.as<std::string>();
+        // YAML forbids a key twice in one mapping; yaml-cpp keeps both and
+        // reads the first.
+        if (!seen.insert(k).second)
+            YamlNode(file_, kv.first, path_.empty() ? k : path_ + "." + k).fail("key '" + k + "' is given twice");
         if (ok.count(k)) continue;
         std::string list;
         for (const auto* v : valid) list += (list.empty() ? "" : ", ") + std::string(v);

@@ -3,8 +3,8 @@
 //
 // What is stored: time, step, the particle state (with the body tags),
 // every bond with its history, the contact pairs in touch with their
-// histories (keyed by global ids), the plane and mesh contact histories, the energy accounts and the
-// break events. The neighbour lists are rebuilt on restart; since forces are
+// histories (keyed by global ids), the plane and mesh contact histories, the energy accounts, the
+// break events, and in trailing blocks the dissipation tally and the wall peaks. The neighbour lists are rebuilt on restart; since forces are
 // gathered in global-id order and only touching pairs contribute, the
 // continued run is bit-identical to an uninterrupted one (same thread count
 // or not: results do not depend on it).
@@ -156,6 +156,14 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const
     for (double v : tally_) o.put(v);
     for (double v : tally_power_) o.put(v);
     o.put(tally_spring_);
+    // Optional trailing block (older files end before it): the wall peaks.
+    o.s.write("PEAKS", 5);
+    o.put<std::uint64_t>(wall_peaks_.size());
+    for (const WallPeak& P : wall_peaks_) {
+        o.put(P.magnitude);
+        o.vec(P.force);
+        o.put(P.time);
+    }
     io::write_file_atomic(file, o.s.str());
 }
 
@@ -302,7 +310,17 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
         }
     }
     for (auto& mesh : meshes) mesh.move_to(time_);
-    reset_wall_peaks();  // not stored: the peaks start again at the restart
+    // A file without the block (older clamdem) starts the peaks again here.
+    reset_wall_peaks();
+    if (in.s.read(tag, 5) && std::memcmp(tag, "PEAKS", 5) == 0) {
+        if (in.get<std::uint64_t>() != wall_peaks_.size())
+            throw InputError(file.string() + ": checkpoint wall count differs from the model's");
+        for (WallPeak& P : wall_peaks_) {
+            P.magnitude = in.get<double>();
+            P.force = in.vec();
+            P.time = in.get<double>();
+        }
+    }
 }
 
 }  // namespace dem

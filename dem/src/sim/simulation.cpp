@@ -58,6 +58,25 @@ std::vector<std::string> Simulation::wall_names() const
     return n;
 }
 
+std::string Simulation::missing_interaction() const
+{
+    std::set<int> used;
+    for (int m : particles.material) used.insert(m);
+    std::set<int> wall_mats;
+    for (const auto& p : planes) wall_mats.insert(p.material);
+    for (const auto& m : meshes) wall_mats.insert(m.material);
+    for (int a : used) {
+        for (int b : used)
+            if (!materials.has_interaction(a, b))
+                return "no entry for the material pair [" + materials[a].name + ", " + materials[b].name + "]";
+        for (int w : wall_mats)
+            if (!materials.has_interaction(a, w))
+                return "no entry for the material pair [" + materials[a].name + ", " + materials[w].name
+                       + "] (particle on wall)";
+    }
+    return "";
+}
+
 void Simulation::prepare()
 {
     const std::size_t n = particles.size();
@@ -80,22 +99,7 @@ void Simulation::prepare()
         const auto dup = std::adjacent_find(ids.begin(), ids.end());
         if (dup != ids.end()) throw InputError("particle id " + std::to_string(*dup) + " is used twice");
     }
-    // Every pair of materials that can meet needs an interaction.
-    std::set<int> used;
-    for (int m : particles.material) used.insert(m);
-    std::set<int> wall_mats;
-    for (const auto& p : planes) wall_mats.insert(p.material);
-    for (const auto& m : meshes) wall_mats.insert(m.material);
-    for (int a : used) {
-        for (int b : used)
-            if (!materials.has_interaction(a, b))
-                throw InputError("interactions: no entry for the material pair [" + materials[a].name + ", "
-                                 + materials[b].name + "]");
-        for (int w : wall_mats)
-            if (!materials.has_interaction(a, w))
-                throw InputError("interactions: no entry for the material pair [" + materials[a].name + ", "
-                                 + materials[w].name + "] (particle on wall)");
-    }
+    if (const std::string m = missing_interaction(); !m.empty()) throw InputError("interactions: " + m);
     materials.finalise(settings.edem_damping);
     particles.finalise(materials);
     inv_mass_.resize(n);

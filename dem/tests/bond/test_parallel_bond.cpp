@@ -1,9 +1,14 @@
 // Parallel bond: closed forms for a single bond, rigid rotation, breakage at
-// utilisation 1 (independent of dt), cantilever and axial wave speed.
+// utilisation 1 (independent of dt) with its break record, cantilever and
+// axial wave speed.
 #include "../support.hpp"
+
+#include "dem/io/breaks.hpp"
+#include "dem/io/csv.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 using namespace dem;
 
@@ -140,6 +145,7 @@ TEST_CASE("A bond breaks when its utilisation reaches 1, also with dt halved", "
             Simulation s = bonded_pair(Sn, St, sig, tau, dt);
             s.particles.fixed[0] = s.particles.fixed[1] = 1;
             s.particles.v[1] = Vec3(v, 0, 0);
+            s.particles.region[1] = 3;  // particle 1 has none (-1): the event takes 2's
             double t_break = -1, u_before = 0;
             while (t_break < 0 && s.time() < 1e-3) {
                 u_before = s.bonds.utilisation[0];
@@ -152,6 +158,33 @@ TEST_CASE("A bond breaks when its utilisation reaches 1, also with dt halved", "
             REQUIRE(s.break_events().size() == 1);
             CHECK(s.break_events()[0].mode == BreakMode::tension);
             CHECK(s.particles.f[1].norm() == 0.0);  // a broken bond carries nothing
+            // The event's record: when, which bond, where, its stresses.
+            const BreakEvent& e = s.break_events()[0];
+            CHECK(e.time == t_break);
+            CHECK(e.id_a == 1);
+            CHECK(e.id_b == 2);
+            CHECK(e.bond_type == 0);
+            CHECK(e.region == 3);
+            CHECK(e.position == 0.5 * (s.particles.x[0] + s.particles.x[1]));  // the bond centre
+            CHECK(e.position.x() == Approx(0.5 * (2 * r + v * t_break)).epsilon(1e-9));
+            CHECK(e.position.y() == 0.0);
+            CHECK(e.sigma >= sig);                      // utilisation >= 1 ...
+            CHECK(e.sigma < sig + 1.01 * Sn * v * dt);  // ... reached in this step
+            CHECK(e.tau < 1e-9 * tau);                  // pure tension
+            // breaks.csv carries the same record.
+            const auto csv = std::filesystem::temp_directory_path() / "clamdem_test_breaks.csv";
+            io::write_breaks(s, csv);
+            const io::CsvRecords rows(csv);
+            REQUIRE(rows.size() == 1);
+            CHECK(rows.number(0, "time_s") == e.time);
+            CHECK(rows.text(0, "id_a") == "1");
+            CHECK(rows.text(0, "id_b") == "2");
+            CHECK(rows.number(0, "x_m") == e.position.x());
+            CHECK(rows.text(0, "mode") == "tension");
+            CHECK(rows.text(0, "bond_type") == s.bond_types[0].name);
+            CHECK(rows.text(0, "region") == "3");
+            CHECK(rows.number(0, "sigma_Pa") == e.sigma);
+            std::filesystem::remove(csv);
         }
         {
             Simulation s = bonded_pair(Sn, St, sig, tau, dt);

@@ -98,4 +98,76 @@ TEST_CASE("Bad case files give errors with file, line and key", "[io][config]")
         const auto m = err(replace(good, "restitution: 0.22, ", ""));
         CHECK_THAT(m, Catch::Contains(":5:") && Catch::Contains("missing required key 'restitution'"));
     }
+    SECTION("a key given twice")
+    {
+        const auto m = err(replace(good, "density: 2600", "density: 2600, density: 2700"));
+        CHECK_THAT(m, Catch::Contains(":2:") && Catch::Contains("materials.shell.density: key 'density' is given twice"));
+    }
+    SECTION("a material defined twice")
+    {
+        const auto m = err(replace(good, "  steel:", "  shell: {density: 1, shear_modulus: 1, poisson_ratio: 0.3}\n  steel:"));
+        CHECK_THAT(m, Catch::Contains(":3:") && Catch::Contains("material 'shell' is defined twice"));
+    }
+    SECTION("a list that is not a list")
+    {
+        const auto m = err(replace(good, "walls:\n  - {name: plate, type: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}",
+                                   "walls: 3"));
+        CHECK_THAT(m, Catch::Contains(":10:") && Catch::Contains("walls: expected a list of walls"));
+        const auto b = err(replace(good, "  blocks:\n    - {material: shell, radius: 0.6e-3, spacing: 1.2e-3, origin: [0, 0, 1e-3], counts: [2, 2, 2]}",
+                                   "  blocks: 5"));
+        CHECK_THAT(b, Catch::Contains(":8:") && Catch::Contains("particles.blocks: expected a list of blocks"));
+    }
+    SECTION("counts that are not whole numbers >= 1, and no particles")
+    {
+        const auto m = err(replace(good, "counts: [2, 2, 2]", "counts: [2, 2, 1.5]"));
+        CHECK_THAT(m, Catch::Contains(":9:") && Catch::Contains("particles.blocks[0].counts[2]: expected a whole number"));
+        const auto z = err(replace(good, "counts: [2, 2, 2]", "counts: [2, 0, 2]"));
+        CHECK_THAT(z, Catch::Contains("counts[1]: value 0 is outside the accepted range [1, 1e+06]"));
+        const auto e = err(replace(good, "  blocks:\n    - {material: shell, radius: 0.6e-3, spacing: 1.2e-3, origin: [0, 0, 1e-3], counts: [2, 2, 2]}",
+                                   "  blocks: []"));
+        CHECK_THAT(e, Catch::Contains(":8: particles: the case defines no particles"));  // a block map: its first line
+    }
+    SECTION("a missing interaction, and one given twice")
+    {
+        const auto m = err(replace(good, "  - {pair: [shell, steel], restitution: 0.28, static_friction: 0.62, rolling_friction: 0.16}\n", ""));
+        CHECK_THAT(m, Catch::Contains(":5: interactions: no entry for the material pair [shell, steel] (particle on wall)"));
+        const auto d = err(replace(good, "interactions:\n", "interactions:\n  - {pair: [shell, shell], restitution: 0.3, static_friction: 0.4, rolling_friction: 0.2}\n"));
+        CHECK_THAT(d, Catch::Contains(":6:") && Catch::Contains("interactions[1]: the pair [shell, shell] is given twice"));
+    }
+}
+
+TEST_CASE("Bad particle files give errors with file, line and column", "[io][config]")
+{
+    const auto dir = std::filesystem::temp_directory_path();
+    // The case reads particles.file; the CSV's line 2 is its first particle.
+    const std::string with_file = replace(good, "  blocks:\n    - {material: shell, radius: 0.6e-3, spacing: 1.2e-3, origin: [0, 0, 1e-3], counts: [2, 2, 2]}",
+                                          "  file: clamdem_cfg_particles.csv");
+    auto err = [&](const std::string& rows) {
+        std::ofstream(dir / "clamdem_cfg_particles.csv") << "id,material,x,y,z,radius,contact_radius,vx,vy,vz\n" << rows;
+        Simulation s;
+        try {
+            io::load_case(write(with_file), s);
+            s.initialise();
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string b = "2,shell,0.0013,0,0.001,0.0006,0.00066,0,0,-1\n";
+    CHECK(err("1,shell,0,0,0.001,0.0006,0.00066,0,0,-1\n" + b) == "no error");
+    CHECK_THAT(err("1,shell,0,0,nan,0.0006,0.00066,0,0,-1\n" + b),
+               Catch::Contains("clamdem_cfg_particles.csv:2: column 'z': nan is not a finite number"));
+    CHECK_THAT(err(b + "1,shell,0,0,0.001,0.0006,0.00066,inf,0,-1\n"),
+               Catch::Contains("clamdem_cfg_particles.csv:3: column 'vx': inf is not a finite number"));
+    CHECK_THAT(err("1.5,shell,0,0,0.001,0.0006,0.00066,0,0,-1\n" + b),
+               Catch::Contains("clamdem_cfg_particles.csv:2: column 'id' must be a whole number in [0, 9007199254740992], got 1.5"));
+    CHECK_THAT(err(b + "2,shell,0,0,0.001,0.0006,0.00066,0,0,-1\n"),
+               Catch::Contains("clamdem_cfg_particles.csv:3: particle id 2 is used twice (also at ")
+                   && Catch::Contains("clamdem_cfg_particles.csv:2)"));
+    CHECK_THAT(err("1,shell,0,0,0.001,0.0006,0.0001,0,0,-1\n" + b),
+               Catch::Contains("clamdem_cfg_particles.csv:2: column 'contact_radius': 0.0001 m must be >= the radius 0.0006 m"));
+    std::filesystem::remove(dir / "clamdem_cfg_particles.csv");
+    Simulation s;
+    CHECK_THROWS_WITH(io::load_case(write(with_file), s),
+                      Catch::Contains(":8: particles.file: ") && Catch::Contains("clamdem_cfg_particles.csv: cannot open for reading"));
 }

@@ -123,6 +123,37 @@ TEST_CASE("CsvSeries continues a matching file on restart", "[io]") {
     CHECK(slurp(dir / "new.csv") == "t_s\n");
 }
 
+TEST_CASE("CsvSeries drops the rows after a restart's time, atomically", "[io]") {
+    TempDir dir("csv");
+    const auto p = dir / "s.csv";
+    // A run wrote rows up to t = 3 s; it restarts from a checkpoint at 1.5 s.
+    spit(p, "time_s,x_m\n0,1\n1,2\n1.5,2.5\n2,3\n3,4\n");
+    {
+        CsvSeries s(p, {"time_s", "x_m"}, true);
+        s.drop_after(1.5);
+        CHECK(slurp(p) == "time_s,x_m\n0,1\n1,2\n1.5,2.5\n");
+        s.row({2.5, 3.5});  // appended to the rewritten file
+    }
+    CHECK(slurp(p) == "time_s,x_m\n0,1\n1,2\n1.5,2.5\n2.5,3.5\n");
+    // 17 significant digits read back to the same double: a row at exactly
+    // the restart time is kept, the next double up is not.
+    const double t = 2.5000000000000188e-05;
+    {
+        CsvSeries s(p, {"time_s", "x_m"});
+        s.row({t, 1});
+        s.row({std::nextafter(t, 1.0), 2});
+    }
+    {
+        CsvSeries s(p, {"time_s", "x_m"}, true);
+        s.drop_after(t);
+    }
+    CHECK(slurp(p) == "time_s,x_m\n2.5000000000000188e-05,1\n");
+    // No temporary file is left beside it.
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
+    CHECK(files == 1);
+}
+
 TEST_CASE("CsvSeries refuses to continue a different header", "[io]") {
     TempDir dir("csv");
     const auto p = dir / "s.csv";

@@ -67,11 +67,13 @@ TEST_CASE("Undamped granular gas conserves energy: drift < 1e-4 over 1e5 steps",
     s.initialise();
     const double E0 = total_energy(s);
     double worst = 0;
+    std::size_t steps_in_touch = 0;  // steps with a particle-particle contact
     for (int k = 0; k < 100000; ++k) {
         s.step();
+        steps_in_touch += s.contacts_in_touch() > 0;
         if (k % 1000 == 999) worst = std::max(worst, std::fabs(total_energy(s) - E0) / E0);
     }
-    CHECK(s.contacts_in_touch() + 1 > 0);
+    CHECK(steps_in_touch > 1000);  // the gas collides: the drift covers contacts
     CHECK(worst < 1e-4);
 }
 
@@ -445,6 +447,7 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     rest.initialise();
     rest.read_checkpoint(file);
     CHECK(rest.step_index() == 4000);
+
     for (int k = 0; k < 4000; ++k) rest.step();
     bool same = true;
     for (std::size_t i = 0; i < full.particles.size(); ++i)
@@ -462,6 +465,43 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     CHECK(ef.dissipated_friction == er.dissipated_friction);
     CHECK(ef.fracture == er.fracture);
     CHECK(ef.dissipated_tally() == er.dissipated_tally());
+    std::filesystem::remove(file);
+}
+
+TEST_CASE("The wall peaks are kept in a checkpoint", "[sim]")
+{
+    // A sphere hits a plane and rebounds; the checkpoint comes after the
+    // impact, so a restart that started the peaks again would report ~0.
+    auto make = [] {
+        Simulation s;
+        test::one_material(s, 2600, 1e8, 0.3, 0.5, 0.3, 0.0);
+        s.particles.add(1, 0, Vec3(0, 0, 1.05e-3), 1e-3, 1.05e-3);
+        s.particles.v.back() = Vec3(0, 0, -1.0);
+        s.planes.push_back(PlaneWall{"floor", 0, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+        s.settings.gravity = Vec3::Zero();
+        s.settings.time_step = 5e-8;
+        return s;
+    };
+    const auto file = std::filesystem::temp_directory_path() / "clamdem_test_checkpoint_peaks.bin";
+    Simulation full = make();
+    full.initialise();
+    for (int k = 0; k < 4000; ++k) full.step();
+    REQUIRE(full.particles.v[0].z() > 0);  // rebounded: the impact lies before the checkpoint
+    full.write_checkpoint(file);
+    const WallPeak before = full.wall_peaks().at(0);
+    for (int k = 0; k < 1000; ++k) full.step();
+    Simulation rest = make();
+    rest.initialise();
+    rest.read_checkpoint(file);
+    for (int k = 0; k < 1000; ++k) rest.step();
+    const WallPeak& pf = full.wall_peaks().at(0);
+    const WallPeak& pr = rest.wall_peaks().at(0);
+    CHECK(before.magnitude > 0.1);  // N: a real impact (Hertz: about 0.46 N here)
+    CHECK(before.time < 4000 * 5e-8);
+    CHECK(pf.magnitude == before.magnitude);
+    CHECK(pr.magnitude == pf.magnitude);
+    CHECK(pr.time == pf.time);
+    CHECK(pr.force == pf.force);
     std::filesystem::remove(file);
 }
 

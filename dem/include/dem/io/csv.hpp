@@ -48,6 +48,12 @@ public:
     /// then loses nothing, only a crash of the machine might). Throws IoError.
     void flush();
 
+    /// Keeps the header and the rows whose first column (the time) is <=
+    /// `time`, rewriting the file atomically (temporary file, then rename):
+    /// for a run restarted from a checkpoint at `time`, whose rows follow.
+    /// Flushes first. Throws IoError.
+    void drop_after(double time);
+
     const std::vector<std::string>& columns() const { return columns_; }
     const std::filesystem::path& path() const { return path_; }
     /// True if the constructor continued an existing file.

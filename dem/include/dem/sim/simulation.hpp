@@ -189,6 +189,10 @@ public:
     /// time_step_report() describes the case as it starts (clamdem run
     /// --check). initialise() calls it.
     void prepare();
+    /// "" when every pair of materials that can meet (particle-particle
+    /// among the particles' materials, particle-wall) has an interaction;
+    /// else what is missing, e.g. "no entry for the material pair [a, b]".
+    std::string missing_interaction() const;
     /// prepare(), then checks the time step, builds the neighbour lists and
     /// evaluates the first forces.
     void initialise();
@@ -206,7 +210,8 @@ public:
     /// the step had started (m g + f_ext), not the last evaluation.
     void advance(long n);
     /// The largest |F| of each wall's load, and when, since the last
-    /// reset_wall_peaks() (or initialise(), or read_checkpoint()).
+    /// reset_wall_peaks() or initialise(); kept in checkpoints, so
+    /// read_checkpoint() restores them (a file without them resets them).
     const std::vector<WallPeak>& wall_peaks() const { return wall_peaks_; }
     void reset_wall_peaks();
     /// Creates bonds between all pairs within their contact radii whose
