@@ -46,6 +46,10 @@ int check_time_step(Simulation& sim)
     line("Rayleigh time step        ", r.rayleigh);
     line("translational bond limit  ", r.bond_translational);
     line("rotational bond limit     ", r.bond_rotational);
+    if (sim.settings.form_bonds && sim.bonds.size() == 0 && sim.settings.bond_formation_time > sim.time())
+        std::cout << "  bonds form at t = " << sim.settings.bond_formation_time
+                  << " s (bonds.formation_time): their limits are not in these figures; the run checks\n"
+                     "  time.step again when they form and stops there if it is too large\n";
     std::cout << "  allowed = " << r.safety_factor << " x " << r.limiting << " = " << r.allowed << " s\n"
               << "  time.step = " << dt << " s: " << (dt <= r.allowed ? "allowed" : "REFUSED (too large)") << "\n";
     return dt <= r.allowed ? 0 : 3;

@@ -142,10 +142,11 @@ TEST_CASE("A sliding sphere on a plane starts rolling at 5/7 v0", "[contact]")
     CHECK(t_roll == Approx(2 * v0 / (7 * mu * g)).epsilon(0.02));
 }
 
-TEST_CASE("Constant directional torque stops a rolling sphere at t = 7 v / (5 mu_r g)", "[contact]")
+TEST_CASE("Rolling resistance (constant directional torque; EPSD type C, mobilised) stops a rolling sphere at t = 7 v / (5 mu_r g)", "[contact]")
 {
     const double mu_r = 0.2, g = 9.81, r = 1e-3, v0 = 0.05;
-    for (const char* law : {"constant_directional_torque"}) {
+    for (const char* law : {"constant_directional_torque", "epsd_type_c"}) {
+        INFO("law " << law);
         Simulation s;
         test::one_material(s, 2600, 1e8, 0.3, 0.5, 0.5, mu_r);
         s.particles.add(1, 0, Vec3(0, 0, r), r, r);
