@@ -61,6 +61,10 @@ Description
     stress div(alpha R_eff) and the implicit drag exchange -Ksl (U - Us).
     That branch has no MRF and no mesh motion.
 
+    With a fixed time step (\c adjustTimeStep \c no) the Courant number of
+    each step is checked against \c maxCo of system/controlDict (default 1;
+    checkCourantNo.H): above it the solver warns, above 5 maxCo it stops.
+
     \heading Solver details
     The solver uses the PIMPLE (merged PISO-SIMPLE) algorithm to solve the
     continuity equation:
@@ -142,10 +146,13 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    label nCourantWarnings = 0;
+
     while (runTime.run())
     {
         #include "readDyMControls.H"
         #include "CourantNo.H"
+        #include "checkCourantNo.H"
         #include "setDeltaT.H"
 
         ++runTime;

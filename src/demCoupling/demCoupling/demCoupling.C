@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demCoupling.H"
+#include "checkKeywords.H"
 #include "Time.H"
 #include "OSspecific.H"
 #include "boundBox.H"
@@ -95,6 +96,10 @@ void Foam::demCoupling::createDem()
     // Placement: x = R x_model + position; R is the product of rotations
     // (axis, angle in degrees) applied in the order listed
     const dictionary& place = dict_.optionalSubDict("placement");
+    if (dict_.found("placement"))
+    {
+        checkKeywords(place, {"position", "rotations"});
+    }
     const vector position(place.getOrDefault<vector>("position", Zero));
     const List<Tuple2<vector, scalar>> rotations
     (
@@ -147,6 +152,7 @@ void Foam::demCoupling::createDem()
     holderNone.add("type", word("none"));
     const dictionary& holder =
         dict_.found("holder") ? dict_.subDict("holder") : holderNone;
+    checkKeywords(holder, {"type", "box", "wall"});
     s.holder_type = holder.get<word>("type");
 
     if (s.holder_type == "none")
@@ -179,6 +185,13 @@ void Foam::demCoupling::createDem()
 
     // One thread per rank in parallel (the DEM is replicated on each)
     s.threads = dict_.getOrDefault<label>("demThreads", 0);
+    if (s.threads < 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "demThreads " << s.threads << " is outside the accepted range"
+            << " [0, inf) (0: OpenMP's default on one rank, 1 per rank in"
+            << " parallel)" << exit(FatalIOError);
+    }
     if (s.threads == 0 && Pstream::parRun())
     {
         s.threads = 1;
@@ -248,9 +261,31 @@ void Foam::demCoupling::restartDem()
                 << " startTime ...; in system/controlDict)"
                 << exit(FatalError);
         }
+        // No checkpoint at all: the DEM state was lost (dem/ removed), or
+        // the coupling starts on a developed flow; only the second is
+        // meant, and then the dictionary says so
+        const word start(dict_.getOrDefault<word>("demStart", "checkpoint"));
+        if (start == "checkpoint")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Start at time " << runTime.timeName()
+                << " but there is no DEM checkpoint (" << checkpoint
+                << " is missing and " << demDir_/"checkpoints"
+                << " holds none)" << nl
+                << "To start the DEM from its initial state on this flow,"
+                << " set demStart initial; (default checkpoint)"
+                << exit(FatalIOError);
+        }
+        else if (start != "initial")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Unknown demStart " << start << nl << nl
+                << "Valid demStart :" << nl << "2(checkpoint initial)" << nl
+                << exit(FatalIOError);
+        }
         Info<< "demCoupling: no DEM checkpoint for start time "
             << runTime.timeName() << ": the DEM starts from its initial"
-            << " state" << endl;
+            << " state (demStart initial)" << endl;
     }
 
     timeOffset_ = runTime.value() - dem_->time();
@@ -516,6 +551,15 @@ Foam::demCoupling::demCoupling(const fvMesh& mesh)
         return;
     }
 
+    checkKeywords
+    (
+        dict_,
+        {
+            "active", "demCase", "clamModel", "placement", "holder",
+            "demThreads", "subStepping", "writeDem", "demStart", "mode"
+        },
+        true
+    );
     active_ = dict_.getOrDefault<bool>("active", true);
 
     if (!active_)

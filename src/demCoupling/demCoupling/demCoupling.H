@@ -103,7 +103,18 @@ Usage
         demThreads  | OpenMP threads of the DEM                 | no  | 0
         mode        | coupling mode (surface, unresolved)       | yes |
         writeDem    | write the DEM VTK series at write times   | no  | true
+        demStart    | at a start time > 0 without DEM checkpoints: checkpoint (stop) or initial (the DEM starts from its initial state) | no | checkpoint
     \endtable
+
+    An unknown keyword, at the top level or in placement, holder and
+    \<mode\>Coeffs, stops the run with the valid ones (checkKeywords.H);
+    entries that an \c #include brings in for \c $variables are not checked.
+    A restart at a time with no DEM checkpoint stops (the DEM state would
+    start again from t = 0 while the fluid continues) unless demStart is
+    initial, as for a coupling switched on over a developed flow. Mode
+    surface stops when the clam patch's face centres lie more than 3
+    particle radii (mean) from their nearest surface particles: the clam of
+    the mesh and the DEM clam are then placed apart.
 
 SourceFiles
     demCoupling.C

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "surface.H"
+#include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "turbulenceModel.H"
@@ -66,6 +67,14 @@ Foam::demCouplingModels::surface::surface
     UName_(coeffs_.getOrDefault<word>("U", "U")),
     nearest_()
 {
+    if (dict.isDict(modelType + "Coeffs"))
+    {
+        checkKeywords
+        (
+            coeffs_,
+            {"rho", "pRef", "p", "U", "patch", "momentCorrection"}
+        );
+    }
     const word patchName(coeffs_.get<word>("patch"));
     patchi_ = mesh_.boundaryMesh().findPatchID(patchName);
 
@@ -213,6 +222,28 @@ void Foam::demCouplingModels::surface::setLoads()
         Info<< "demCoupling: patch face centre to nearest surface particle"
             << " centre: mean " << dSum/max(n, 1) << " m, max " << dMax
             << " m" << endl;
+
+        // A patch on its clam lies within about a radius of the surface
+        // particles' centres (quick clam: mean 1.4 r); a mean beyond 3 radii
+        // means the two are placed apart and the loads would act elsewhere
+        std::vector<double> xs, vs, rs;
+        dem_.particle_state(xs, vs, rs);
+        scalar rMax = 0;
+        for (const double r : rs)
+        {
+            rMax = max(rMax, r);
+        }
+        if (dSum/max(n, 1) > 3*rMax)
+        {
+            FatalErrorInFunction
+                << "The clam patch " << patch.name() << " is not on the DEM"
+                << " clam: its face centres lie " << dSum/max(n, 1)
+                << " m (mean) from the nearest surface particle centres,"
+                << " more than 3 particle radii (3 x " << rMax << " m)" << nl
+                << "Check placement (position, rotations) in"
+                << " constant/demCouplingProperties against the mesh's clam"
+                << " surface, and clamModel" << exit(FatalError);
+        }
     }
 
     const vector Fp(sum(fP));

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "unresolved.H"
+#include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 #include "zeroGradientFvPatchFields.H"
 #include "fvc.H"
@@ -281,6 +282,18 @@ Foam::demCouplingModels::unresolved::unresolved
             << " (0, 1)" << exit(FatalIOError);
     }
 
+    if (dict.isDict(modelType + "Coeffs"))
+    {
+        checkKeywords
+        (
+            coeffs_,
+            {
+                "rho", "alphaMin", "U", "p", "coupling", "momentumCoupling",
+                "voidFraction", "drag", "forces"
+            },
+            true
+        );
+    }
     const word coupling(coeffs_.getOrDefault<word>("coupling", "twoWay"));
     if (coupling == "oneWay")
     {
