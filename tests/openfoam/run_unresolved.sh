@@ -19,7 +19,9 @@
 #      cell, 1 - V_p/V_c, within 0.5 % (the formulas are coded here again,
 #      independently of the C++);
 #    - the velocity has converged: it changed by less than 0.1 % over the
-#      last 50 ms.
+#      last 50 ms;
+#    - input guards: a misspelt keyword (top level, unresolvedCoeffs) and a
+#      restart whose DEM checkpoints are gone are refused at start-up.
 # 2. packedBed: water (nu = 1e-6 m2/s) at a superficial 0.01 m/s through a
 #    fixed simple-cubic bed of 1 mm spheres (void fraction 1 - pi/6),
 #    two-way, Gidaspow (Ergun branch), divided void fraction, serial and on
@@ -131,6 +133,27 @@ for law in Gidaspow DiFelice KochHill; do
         printf "\n"
         exit bad }' || fail "$law: terminal velocity outside the tolerances"
 done
+
+# ---------------------------------------------------------------- input guards
+# demPimpleFoam stops at start-up, naming the problem, on: an unknown
+# keyword at the top level and in <mode>Coeffs (a misspelt keyword would
+# keep its default), and a restart at a time without a DEM checkpoint.
+refused() {  # refused <case> <pattern> <what>
+    (cd "$1" && demPimpleFoam) > "$1/log.refused" 2>&1 && fail "$3: the run was not refused"
+    grep -q "$2" "$1/log.refused" || { tail -n 20 "$1/log.refused" >&2; fail "$3: no '$2' in $1/log.refused"; }
+    echo "run_unresolved: refused: $3"
+}
+g=$run/guard
+cp -r "$run/settlingMesh" "$g"
+sed -i 's/^active /actve /' "$g/constant/demCouplingProperties"
+refused "$g" "Unknown keyword actve (line" "a misspelt top-level keyword"
+rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
+sed -i 's/^\( *\)coupling \+oneWay;/\1couplng oneWay;/' "$g/constant/demCouplingProperties"
+refused "$g" "Unknown keyword couplng (line" "a misspelt keyword in unresolvedCoeffs"
+rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
+rm -rf "$g/dem"
+sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"
+refused "$g" "but there is no DEM checkpoint" "a restart whose DEM checkpoints are gone"
 
 # ---------------------------------------------------------------- packed bed
 makeCase "$cases/packedBed" "$run/bedSerial"
