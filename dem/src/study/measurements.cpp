@@ -5,8 +5,69 @@
 #include "dem/io/yaml_node.hpp"
 
 #include <cmath>
+#include <tuple>
 
 namespace dem::study {
+
+namespace {
+
+// The units a measurement file may use: each with its quantity and its
+// factor to the SI unit of that quantity (the first of the quantity's list).
+struct Unit {
+    const char* name;
+    const char* quantity;
+    double factor;
+};
+const Unit units[] = {
+    {"1", "ratio", 1},        {"%", "ratio", 0.01},    {"count", "count", 1},
+    {"N", "force", 1},        {"kN", "force", 1e3},    {"mN", "force", 1e-3},
+    {"N s", "impulse", 1},    {"N*s", "impulse", 1},   {"mN s", "impulse", 1e-3},
+    {"s", "time", 1},         {"ms", "time", 1e-3},    {"us", "time", 1e-6},
+    {"m", "length", 1},       {"cm", "length", 1e-2},  {"mm", "length", 1e-3},
+    {"kg", "mass", 1},        {"g", "mass", 1e-3},     {"m/s", "speed", 1},
+};
+
+// The quantity of an observable or condition the project knows ("" if any).
+std::string quantity_of(const std::string& name)
+{
+    if (name.rfind("peak_force", 0) == 0 || name == "holder_force") return "force";
+    if (name == "impulse") return "impulse";
+    if (name == "contact_duration") return "time";
+    if (name == "rebound_height" || name == "height") return "length";
+    if (name == "restitution" || name == "fracture_rate" || name == "fractured") return "ratio";
+    if (name == "broken_shell_bonds" || name == "seed") return "count";
+    return "";
+}
+
+// The unit `key` names, checked against what `name` measures; its factor to SI.
+const Unit& unit_for(const io::YamlNode& key, const std::string& name)
+{
+    const std::string u = key.str();
+    const std::string want = quantity_of(name);
+    auto list = [&](const std::string& q) {
+        std::string l;
+        for (const Unit& x : units)
+            if (q.empty() || q == x.quantity) l += (l.empty() ? "" : ", ") + std::string(x.name);
+        return l;
+    };
+    for (const Unit& x : units) {
+        if (u != x.name) continue;
+        if (!want.empty() && want != x.quantity && !(want == "count" && std::string(x.quantity) == "ratio" && x.factor == 1))
+            key.fail("unit '" + u + "' is a " + x.quantity + "; '" + name + "' is a " + want + ": use one of " + list(want));
+        return x;
+    }
+    key.fail("unit '" + u + "' is not accepted" + (want.empty() ? "" : " for '" + name + "' (a " + want + ")")
+             + "; accepted: " + list(want) + " (values are converted to SI)");
+}
+
+const char* si_unit(const Unit& u)
+{
+    for (const Unit& x : units)
+        if (std::string(x.quantity) == u.quantity) return x.name;
+    return u.name;
+}
+
+}  // namespace
 
 MeasurementSet read_measurements(const std::filesystem::path& file)
 {
@@ -41,7 +102,8 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             return col.at(name);
         };
         const std::string observable = tb.required("observable").str();
-        const std::string unit = tb.required("unit").str();
+        const Unit& vu = unit_for(tb.required("unit"), observable);
+        const std::string unit = si_unit(vu);  // the values are converted to it
         const std::size_t cv = column(tb.required("value"));
         const std::size_t cn = column(tb.required("n_specimens"));
         const bool has_u = tb.has("uncertainty"), has_min = tb.has("minimum"), has_max = tb.has("maximum"),
@@ -51,7 +113,8 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
         const std::size_t cmax = has_max ? column(tb.child("maximum")) : 0;
         const std::size_t cc = has_c ? column(tb.child("count")) : 0;
         if (has_min != has_max) tb.fail("give both minimum and maximum, or neither");
-        std::vector<std::pair<std::string, std::size_t>> conds, labels;
+        std::vector<std::pair<std::string, std::size_t>> labels;
+        std::vector<std::tuple<std::string, std::size_t, double>> conds;  // name, column, factor to SI
         if (tb.has("conditions")) {
             const io::YamlNode cs = tb.child("conditions");
             if (!cs.is_map()) cs.fail("expected {name: {column, unit}}");
@@ -59,8 +122,10 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
                 const std::string name = kv.first.as<std::string>();
                 const io::YamlNode c = cs.child(name);
                 c.keys({"column", "unit"});
-                const bool text = c.required("unit").str() == "text";
-                (text ? labels : conds).push_back({name, column(c.required("column"))});
+                if (c.required("unit").str() == "text")
+                    labels.push_back({name, column(c.required("column"))});
+                else
+                    conds.emplace_back(name, column(c.required("column")), unit_for(c.child("unit"), name).factor);
             }
         }
         for (std::size_t r = 1; r < rows.size(); ++r) {
@@ -80,14 +145,15 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             m.observable = observable;
             m.unit = unit;
             m.where = here;
-            m.value = num(cv);
+            const double f = vu.factor;  // to SI (counts are counts)
+            m.value = f * num(cv);
             const double n = num(cn);
             if (!(n >= 1) || n != std::floor(n)) throw InputError(here + ": column '" + rows[0][cn] + "' must be a whole number >= 1");
             m.n_specimens = static_cast<int>(n);
-            if (has_u) m.uncertainty = num(cu);
+            if (has_u) m.uncertainty = f * num(cu);
             if (has_min) {
-                m.minimum = num(cmin);
-                m.maximum = num(cmax);
+                m.minimum = f * num(cmin);
+                m.maximum = f * num(cmax);
                 m.has_range = true;
                 if (!(m.minimum <= m.value && m.value <= m.maximum))
                     throw InputError(here + ": the value is outside [minimum, maximum]");
@@ -95,7 +161,7 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             if (has_c) m.count = num(cc);
             if (unit == "1" && observable.find("rate") != std::string::npos && !(m.value >= 0 && m.value <= 1))
                 throw InputError(here + ": a rate must lie in [0, 1]");
-            for (const auto& [name, c] : conds) m.conditions[name] = num(c);
+            for (const auto& [name, c, fc] : conds) m.conditions[name] = fc * num(c);
             for (const auto& [name, c] : labels) {
                 if (rows[r].at(c).empty()) throw InputError(here + ": column '" + rows[0][c] + "' is empty");
                 m.labels[name] = rows[r].at(c);

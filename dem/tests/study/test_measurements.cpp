@@ -58,3 +58,36 @@ TEST_CASE("Bad measurement files are refused with the file, line and column", "[
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("column 'h'") && Catch::Contains("m.yaml"));
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("Measurement units are converted to SI, and a wrong or unknown unit is refused", "[study][measurements]")
+{
+    const auto dir = std::filesystem::temp_directory_path() / "clamdem_test_measurement_units";
+    std::filesystem::create_directories(dir);
+    auto file = [&](const std::string& unit, const std::string& height_unit) {
+        std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
+                                         "tables:\n  - {file: t.csv, observable: peak_force_measured, unit: \""
+                                      << unit << "\", value: F, uncertainty: u, minimum: lo, maximum: hi, n_specimens: n,\n"
+                                      << "     conditions: {height: {column: h, unit: " << height_unit << "}}}\n";
+        return dir / "m.yaml";
+    };
+    std::ofstream(dir / "t.csv") << "h,n,F,u,lo,hi\n130,10,4.67,0.8,3.5,6.1\n";
+    // mN and cm: the values come back in N and m.
+    const auto set = study::read_measurements(file("mN", "cm"));
+    REQUIRE(set.records.size() == 1);
+    const auto& m = set.records[0];
+    CHECK(m.unit == "N");
+    CHECK(m.value == Approx(4.67e-3));
+    CHECK(m.uncertainty == Approx(0.8e-3));
+    CHECK(m.minimum == Approx(3.5e-3));
+    CHECK(m.maximum == Approx(6.1e-3));
+    CHECK(m.conditions.at("height") == Approx(1.30));
+    CHECK(study::read_measurements(file("kN", "mm")).records[0].value == Approx(4670.0));
+    // A unit of another quantity, and one that is not known.
+    CHECK_THROWS_WITH(study::read_measurements(file("ms", "m")),
+                      Catch::Contains("m.yaml:5") && Catch::Contains("unit 'ms' is a time; 'peak_force_measured' is a force")
+                          && Catch::Contains("N, kN, mN"));
+    CHECK_THROWS_WITH(study::read_measurements(file("N", "furlong")),
+                      Catch::Contains("m.yaml:6") && Catch::Contains("unit 'furlong' is not accepted for 'height' (a length)")
+                          && Catch::Contains("m, cm, mm"));
+    std::filesystem::remove_all(dir);
+}

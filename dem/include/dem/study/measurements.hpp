@@ -15,13 +15,18 @@
 ///       observable: NAME            [req] e.g. fracture_rate, peak_force_measured,
 ///                                   impulse, contact_duration, rebound_height,
 ///                                   crack_region, holder_force
-///       unit: TEXT                  [req] "1" for ratios
+///       unit: TEXT                  [req] "1" (or "%") for ratios; N, kN, mN; N s,
+///                                   mN s; s, ms, us; m, cm, mm; kg, g; m/s; count.
+///                                   Values are converted to SI; a unit that is
+///                                   not the observable's quantity is an error
 ///       value: COLUMN               [req] the measured value (the mean for replicates)
 ///       uncertainty: COLUMN         standard uncertainty of the value
 ///       minimum / maximum: COLUMN   range over the specimens
 ///       count: COLUMN               specimens showing the event (rates)
 ///       n_specimens: COLUMN         [req] specimens behind the value
 ///       conditions: {NAME: {column: COLUMN [req], unit: TEXT [req]}}
+///                                   units as above, converted to SI (height: a
+///                                   length)
 ///                                   unit `text`: a named condition (e.g.
 ///                                   orientation: flat), kept in `labels`
 /// Every row of every table becomes one Measurement. A missing column, a
@@ -35,7 +40,7 @@
 namespace dem::study {
 
 struct Measurement {
-    std::string experiment, observable, unit;
+    std::string experiment, observable, unit;  ///< unit: the SI unit of the values (converted on reading)
     std::map<std::string, double> conditions;  ///< SI values by name
     std::map<std::string, std::string> labels; ///< text conditions (unit: text)
     double value = 0;
