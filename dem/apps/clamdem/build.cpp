@@ -225,7 +225,7 @@ int cmd_build(int argc, char** argv)
 {
     std::filesystem::path file, out_override;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--output") && i + 1 < argc) out_override = argv[++i];
+        if (!std::strcmp(argv[i], "--output")) out_override = option_value("build", argc, argv, i);
         else if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
             std::cout << "usage: clamdem build CLAM.yaml [--output DIR]\n"
                          "Builds a dual-layer clam model (keys: dem/apps/clamdem/build.cpp, physics: "

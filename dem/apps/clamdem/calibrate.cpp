@@ -26,8 +26,8 @@ int cmd_calibrate(int argc, char** argv)
         if (a == "-h" || a == "--help") {
             std::cout << usage;
             return 0;
-        } else if (a == "--parallel" && i + 1 < argc) {
-            opt.parallel = positive_int_option("calibrate", "--parallel", argv[++i]);
+        } else if (a == "--parallel") {
+            opt.parallel = positive_int_option("calibrate", "--parallel", option_value("calibrate", argc, argv, i));
         } else if (a == "--quiet") {
             opt.quiet = true;
         } else if (!a.empty() && a[0] != '-' && file.empty()) {

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 
 namespace clamdem {
@@ -17,17 +18,49 @@ int cmd_compare(int argc, char** argv);    // compare.cpp: clamdem compare model
 int cmd_diagnose(int argc, char** argv);   // diagnose.cpp: clamdem diagnose model.yaml data.yaml
 int cmd_synth(int argc, char** argv);      // synth.cpp: clamdem synth synth.yaml (hidden-effect data)
 
-/// The value of an option "--name N" that must be a whole number >= 1 (e.g.
-/// --parallel); anything else throws dem::InputError naming the command, the
-/// option and the value.
-inline int positive_int_option(const char* command, const char* option, const char* value)
+/// The value of an option "--name X" that must be a number in [lo, hi];
+/// anything else throws dem::InputError naming the command, the option, the
+/// value and the range.
+inline double number_option(const char* command, const char* option, const char* value, double lo, double hi)
+{
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(value, &end);
+    if (end == value || *end || errno || !(v >= lo && v <= hi))
+    {
+        std::ostringstream m;
+        m << "clamdem " << command << ": " << option << " needs a number in [" << lo << ", " << hi << "], got '" << value
+          << "'";
+        throw dem::InputError(m.str());
+    }
+    return v;
+}
+
+/// As number_option, for a whole number in [lo, hi] (seeds: [0, 2^53]).
+inline long whole_option(const char* command, const char* option, const char* value, long lo, long hi)
 {
     char* end = nullptr;
     errno = 0;
     const long n = std::strtol(value, &end, 10);
-    if (end == value || *end || errno || n < 1 || n > 1000000)
-        throw dem::InputError(std::string("clamdem ") + command + ": " + option + " needs a whole number in [1, 1e6], got '"
-                              + value + "'");
-    return static_cast<int>(n);
+    if (end == value || *end || errno || n < lo || n > hi)
+        throw dem::InputError(std::string("clamdem ") + command + ": " + option + " needs a whole number in ["
+                              + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + value + "'");
+    return n;
+}
+constexpr long max_seed = 1L << 53;
+
+/// A whole number >= 1 (e.g. --parallel, at most 1024 as in the YAML files).
+inline int positive_int_option(const char* command, const char* option, const char* value)
+{
+    return static_cast<int>(whole_option(command, option, value, 1, 1024));
+}
+
+/// The value after option argv[i] (i is advanced), or an InputError saying
+/// that the option needs one.
+inline const char* option_value(const char* command, int argc, char** argv, int& i)
+{
+    if (i + 1 >= argc)
+        throw dem::InputError(std::string("clamdem ") + command + ": " + argv[i] + " needs a value");
+    return argv[++i];
 }
 }  // namespace clamdem

@@ -46,12 +46,12 @@ int cmd_compare(int argc, char** argv)
                 std::cout << e.name << " (" << effects::to_string(e.kind) << "; strength: " << e.strength_unit << ", [0, "
                           << e.max_strength << "]): " << e.description << "\n";
             return 0;
-        } else if (a == "--with-effect" && i + 1 < argc) {
-            with.insert(parse_effect_switch(argv[++i]));
-        } else if (a == "--output" && i + 1 < argc) {
-            out = argv[++i];
-        } else if (a == "--parallel" && i + 1 < argc) {
-            parallel = positive_int_option("compare", "--parallel", argv[++i]);
+        } else if (a == "--with-effect") {
+            with.insert(parse_effect_switch(option_value("compare", argc, argv, i)));
+        } else if (a == "--output") {
+            out = option_value("compare", argc, argv, i);
+        } else if (a == "--parallel") {
+            parallel = positive_int_option("compare", "--parallel", option_value("compare", argc, argv, i));
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] != '-') {

@@ -75,7 +75,11 @@ bool held_out(const study::Measurement& m, const std::vector<Holdout>& hs)
     for (const auto& h : hs) {
         if (m.labels.count(h.name) && m.labels.at(h.name) == h.value) return true;
         if (m.conditions.count(h.name)) {
-            const double v = std::stod(h.value);
+            char* end = nullptr;
+            const double v = std::strtod(h.value.c_str(), &end);
+            if (*end || end == h.value.c_str())
+                throw InputError("clamdem diagnose: --holdout " + h.name + "=" + h.value + ": '" + h.name
+                                 + "' is a numeric condition, and '" + h.value + "' is not a number");
             if (std::abs(m.conditions.at(h.name) - v) <= 1e-9 * std::max(1.0, std::abs(v))) return true;
         }
     }
@@ -133,32 +137,31 @@ int cmd_diagnose(int argc, char** argv)
     int parallel = 0;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        const bool more = i + 1 < argc;
         if (a == "-h" || a == "--help") {
             std::cout << usage;
             return 0;
-        } else if (a == "--holdout" && more) {
-            const std::string h = argv[++i];
+        } else if (a == "--holdout") {
+            const std::string h = option_value("diagnose", argc, argv, i);
             const auto eq = h.find('=');
-            if (eq == std::string::npos || eq == 0) throw InputError("--holdout '" + h + "': expected NAME=VALUE");
+            if (eq == std::string::npos || eq == 0 || eq + 1 == h.size())
+                throw InputError("clamdem diagnose: --holdout '" + h + "': expected NAME=VALUE");
             holdouts.push_back({h.substr(0, eq), h.substr(eq + 1)});
-        } else if (a == "--candidates" && more) {
-            only = split(argv[++i]);
+        } else if (a == "--candidates") {
+            only = split(option_value("diagnose", argc, argv, i));
             for (const auto& c : only) effects::find(c);
-        } else if (a == "--without" && more) {
-            without = split(argv[++i]);
+        } else if (a == "--without") {
+            without = split(option_value("diagnose", argc, argv, i));
             for (const auto& c : without) effects::find(c);
-        } else if (a == "--bootstrap" && more) {
-            opt.bootstrap = std::atoi(argv[++i]);
-            if (opt.bootstrap < 0) throw InputError("--bootstrap must be >= 0");
-        } else if (a == "--seed" && more) {
-            opt.seed = static_cast<std::uint64_t>(std::atoll(argv[++i]));
+        } else if (a == "--bootstrap") {
+            opt.bootstrap = static_cast<int>(whole_option("diagnose", "--bootstrap", option_value("diagnose", argc, argv, i), 0, 100000));
+        } else if (a == "--seed") {
+            opt.seed = static_cast<std::uint64_t>(whole_option("diagnose", "--seed", option_value("diagnose", argc, argv, i), 0, max_seed));
         } else if (a == "--no-confirm") {
             confirm = false;
-        } else if (a == "--output" && more) {
-            out = argv[++i];
-        } else if (a == "--parallel" && more) {
-            parallel = positive_int_option("diagnose", "--parallel", argv[++i]);
+        } else if (a == "--output") {
+            out = option_value("diagnose", argc, argv, i);
+        } else if (a == "--parallel") {
+            parallel = positive_int_option("diagnose", "--parallel", option_value("diagnose", argc, argv, i));
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] != '-') {

@@ -235,53 +235,67 @@ int cmd_drop(int argc, char** argv)
     std::filesystem::path file, out_override;
     std::string height_s, orient_s, seed_s;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--output") && i + 1 < argc) out_override = argv[++i];
-        else if (!std::strcmp(argv[i], "--height") && i + 1 < argc) height_s = argv[++i];
-        else if (!std::strcmp(argv[i], "--orientation") && i + 1 < argc) orient_s = argv[++i];
-        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed_s = argv[++i];
+        if (!std::strcmp(argv[i], "--output")) out_override = option_value("drop", argc, argv, i);
+        else if (!std::strcmp(argv[i], "--height")) height_s = option_value("drop", argc, argv, i);
+        else if (!std::strcmp(argv[i], "--orientation")) orient_s = option_value("drop", argc, argv, i);
+        else if (!std::strcmp(argv[i], "--seed")) seed_s = option_value("drop", argc, argv, i);
         else if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
             std::cout << "usage: clamdem drop DROP.yaml [--output DIR] [--height H] [--orientation O] [--seed S]\n"
                          "Drop test of a clam model (keys: dem/apps/clamdem/drop.cpp).\n";
             return 0;
-        } else if (file.empty()) file = argv[i];
-        else throw InputError(std::string("clamdem drop: unexpected argument '") + argv[i] + "'");
+        } else if (file.empty() && argv[i][0] != '-') file = argv[i];
+        else throw InputError(std::string("clamdem drop: unexpected argument '") + argv[i] + "' (see --help)");
     }
     if (file.empty()) throw InputError("clamdem drop: give the drop YAML file (see --help)");
     DropInput in = read_input(file);
     auto& s = in.s;
     if (!out_override.empty()) in.out_dir = out_override;
-    if (!height_s.empty()) {
-        char* e = nullptr;
-        s.height = std::strtod(height_s.c_str(), &e);
-        if (*e || !(s.height >= 0.01 && s.height <= 10)) throw InputError("--height " + height_s + ": expected metres in [0.01, 10]");
-    }
+    // The command-line overrides, also into the resolved input (drop.yaml
+    // then repeats the run).
+    YAML::Node resolved = YAML::Load(in.resolved);
+    if (!height_s.empty()) resolved["height"] = s.height = number_option("drop", "--height (m)", height_s.c_str(), 0.01, 10);
     if (!orient_s.empty()) {
         experiments::drop_orientation(orient_s, 1);  // validates
-        s.orientation = orient_s;
+        resolved["orientation"] = s.orientation = orient_s;
     }
-    if (!seed_s.empty()) s.seed = std::stoull(seed_s);
+    if (!seed_s.empty())
+        resolved["seed"] = s.seed = static_cast<std::uint64_t>(whole_option("drop", "--seed", seed_s.c_str(), 0, max_seed));
+    {
+        YAML::Emitter em;
+        em.SetDoublePrecision(17);
+        em << resolved;
+        in.resolved = std::string(em.c_str()) + "\n";
+    }
     if (in.threads > 0) omp_set_num_threads(in.threads);
     const auto wall0 = std::chrono::steady_clock::now();
     const auto& dir = in.out_dir;
-    std::filesystem::create_directories(dir / "vtk");
-    io::write_file_atomic(dir / "drop.yaml", in.resolved);
-
     const clam::ClamModel model = clam::read_model(in.model);
-    // First pass at a tiny step to learn the allowed one (bonds decide it).
+    // The case is made and checked in a scratch folder first, so that bad
+    // input leaves an earlier result in `dir` as it was; its first pass, at
+    // a tiny step, learns the allowed one (bonds decide it).
     double dt = in.time_step;
     const bool auto_dt = !(dt > 0);
     if (auto_dt) dt = 1e-12;
     Simulation sim;
-    io::load_case(experiments::write_drop_case(model, s, in.physics_override, dt, dir), sim);
-    if (!auto_dt) sim.settings.time_step_source = in.time_step_where;  // the step is the user's
-    sim.initialise();
+    {
+        const std::filesystem::path check = dir / ".check";
+        struct Remove {
+            std::filesystem::path p;
+            ~Remove() { std::error_code ec; std::filesystem::remove_all(p, ec); }
+        } remove_check{check};
+        io::load_case(experiments::write_drop_case(model, s, in.physics_override, dt, check), sim);
+        if (!auto_dt) sim.settings.time_step_source = in.time_step_where;  // the step is the user's
+        sim.initialise();
+    }
     const TimeStepReport tr = sim.time_step_report();
     if (auto_dt) {
         dt = tr.allowed;
         sim.settings.time_step = dt;
-        // Rewrite the case with the step used, so `clamdem run case.yaml` repeats it.
-        experiments::write_drop_case(model, s, in.physics_override, dt, dir);
     }
+    // The case with the step used, so `clamdem run case.yaml` repeats it.
+    std::filesystem::create_directories(dir / "vtk");
+    io::write_file_atomic(dir / "drop.yaml", in.resolved);
+    experiments::write_drop_case(model, s, in.physics_override, dt, dir);
     const experiments::DropImpact impact = experiments::drop_impact(model, s, in.physics_override);
     std::cout << "clamdem drop: " << model.name << ", " << sim.particles.size() << " particles, " << sim.bonds.size()
               << " bonds, h = " << s.height << " m (v0 = " << impact.speed << " m/s), "

@@ -179,8 +179,8 @@ int cmd_drop_batch(int argc, char** argv)
                          "Drop tests over heights x specimens with scatter; fracture rate vs the paper's Table 3\n"
                          "and peak-force statistics at 130 cm (keys: dem/apps/clamdem/drop_batch.cpp).\n";
             return 0;
-        } else if (!std::strcmp(argv[i], "--parallel") && i + 1 < argc) {
-            parallel_override = positive_int_option("drop-batch", "--parallel", argv[++i]);
+        } else if (!std::strcmp(argv[i], "--parallel")) {
+            parallel_override = positive_int_option("drop-batch", "--parallel", option_value("drop-batch", argc, argv, i));
         } else if (file.empty()) file = argv[i];
         else throw InputError(std::string("clamdem drop-batch: unexpected argument '") + argv[i] + "'");
     }

@@ -77,11 +77,11 @@ int cmd_run(int argc, char** argv)
     bool check = false;
     for (int a = 2; a < argc; ++a) {
         if (!std::strcmp(argv[a], "--check")) check = true;
-        else if (!std::strcmp(argv[a], "--restart") && a + 1 < argc) restart = argv[++a];
-        else if (!std::strcmp(argv[a], "--output") && a + 1 < argc) output = argv[++a];
-        else if (!std::strcmp(argv[a], "--end") && a + 1 < argc) {
+        else if (!std::strcmp(argv[a], "--restart")) restart = option_value("run", argc, argv, a);
+        else if (!std::strcmp(argv[a], "--output")) output = option_value("run", argc, argv, a);
+        else if (!std::strcmp(argv[a], "--end")) {
             char* endp = nullptr;
-            end_override = std::strtod(argv[++a], &endp);
+            end_override = std::strtod(option_value("run", argc, argv, a), &endp);
             if (*endp || !(end_override > 0)) {
                 std::cerr << "clamdem run: --end needs a positive time in s, got '" << argv[a] << "'\n";
                 return 2;

@@ -74,14 +74,14 @@ int cmd_synth(int argc, char** argv)
         if (a == "-h" || a == "--help") {
             std::cout << usage;
             return 0;
-        } else if (a == "--with-effect" && i + 1 < argc) {
-            extra.insert(parse_effect_switch(argv[++i]));
-        } else if (a == "--seed" && i + 1 < argc) {
-            seed_override = std::atol(argv[++i]);
-        } else if (a == "--output" && i + 1 < argc) {
-            out_override = argv[++i];
-        } else if (a == "--parallel" && i + 1 < argc) {
-            parallel = positive_int_option("synth", "--parallel", argv[++i]);
+        } else if (a == "--with-effect") {
+            extra.insert(parse_effect_switch(option_value("synth", argc, argv, i)));
+        } else if (a == "--seed") {
+            seed_override = whole_option("synth", "--seed", option_value("synth", argc, argv, i), 0, max_seed);
+        } else if (a == "--output") {
+            out_override = option_value("synth", argc, argv, i);
+        } else if (a == "--parallel") {
+            parallel = positive_int_option("synth", "--parallel", option_value("synth", argc, argv, i));
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] != '-' && file.empty()) {
