@@ -24,6 +24,7 @@
 
 #include "dem/clam/builder.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "dem/io/config.hpp"
 #include "dem/io/json.hpp"
 #include "dem/io/svg_plot.hpp"
 #include "dem/io/vtk.hpp"
@@ -111,12 +112,23 @@ clam::BuildSettings read_settings(const std::filesystem::path& file, std::filesy
     s.physics_yaml = top.has("physics_file") ? read_text(base / top.child("physics_file").str())
                                              : clam::default_physics_yaml();
     {
-        const io::YamlNode phys = io::YamlNode::parse(s.physics_yaml, top.has("physics_file") ? top.child("physics_file").str() : "default physics");
+        const std::string name = top.has("physics_file") ? (base / top.child("physics_file").str()).string() : "default physics";
+        const io::YamlNode phys = io::YamlNode::parse(s.physics_yaml, name);
         phys.keys({"materials", "interactions", "contact", "bonds"});
         for (const char* mat : {"shell", "flesh"}) {
             const io::YamlNode m = phys.required("materials").required(mat);
             (std::strcmp(mat, "shell") == 0 ? s.shell_density : s.flesh_density) = m.required("density").num(0, 1e5, true);
         }
+        // The physics as the drop test and `clamdem run` will read it, now
+        // rather than after the build: a case of one shell and one flesh
+        // particle (apart: no bond) after the file's own lines.
+        Simulation probe;
+        io::load_case_text(s.physics_yaml + "\nparticles:\n  blocks:\n"
+                               "    - {material: shell, radius: 1.0e-3, spacing: 1.0, origin: [0, 0, 0], counts: [1, 1, 1]}\n"
+                               "    - {material: flesh, radius: 1.0e-3, spacing: 1.0, origin: [1, 0, 0], counts: [1, 1, 1]}\n"
+                               "time: {step: 1.0e-12, end: 1.0e-12}\n",
+                           name, base, probe);
+        probe.prepare();
     }
     const io::YamlNode o = top.section("output");
     o.keys({"directory"});

@@ -97,6 +97,10 @@ void read_particles_file(const Ctx& c, const std::filesystem::path& file, double
 
 }  // namespace
 
+// The case from its parsed YAML (fname: for messages; base: relative files).
+static RunSettings load_case_node(YAML::Node root, const std::string& fname, const std::filesystem::path& base,
+                                  Simulation& sim);
+
 RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
 {
     YAML::Node root;
@@ -107,11 +111,27 @@ RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
     } catch (const YAML::ParserException& e) {
         throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
     }
-    const std::string fname = file.string();
+    return load_case_node(root, file.string(), file.parent_path(), sim);
+}
+
+RunSettings load_case_text(const std::string& text, const std::string& name, const std::filesystem::path& base,
+                           Simulation& sim)
+{
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    }
+    return load_case_node(root, name, base, sim);
+}
+
+static RunSettings load_case_node(YAML::Node root, const std::string& fname, const std::filesystem::path& base,
+                                  Simulation& sim)
+{
     const Ctx top{fname, root, ""};
     top.keys({"materials", "interactions", "contact", "bonds", "particles", "walls", "gravity", "time", "neighbour",
               "output", "threads"});
-    const std::filesystem::path base = file.parent_path();
 
     // Materials.
     const Ctx mats = required(top, "materials");

@@ -54,5 +54,9 @@ struct RunSettings {
 
 /// Reads a case file into `sim` (not yet initialised) and returns the run settings.
 RunSettings load_case(const std::filesystem::path& file, Simulation& sim);
+/// The same from YAML text: messages name `name` and the text's lines;
+/// relative files (particles.file, STL walls) are taken from `base`.
+RunSettings load_case_text(const std::string& text, const std::string& name, const std::filesystem::path& base,
+                           Simulation& sim);
 
 }  // namespace dem::io
