@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -17,6 +18,12 @@ int cmd_calibrate(int argc, char** argv);  // calibrate.cpp: clamdem calibrate s
 int cmd_compare(int argc, char** argv);    // compare.cpp: clamdem compare model.yaml data.yaml
 int cmd_diagnose(int argc, char** argv);   // diagnose.cpp: clamdem diagnose model.yaml data.yaml
 int cmd_synth(int argc, char** argv);      // synth.cpp: clamdem synth synth.yaml (hidden-effect data)
+
+/// Reads a drop file as `clamdem drop` does (keys, values, ranges; not the
+/// physics override, which the model's case checks) and throws
+/// dem::InputError naming its file and line (drop.cpp). For the commands
+/// that run many drops from one base file: before the first run.
+void check_drop_file(const std::filesystem::path& file);
 
 /// The value of an option "--name X" that must be a number in [lo, hi];
 /// anything else throws dem::InputError naming the command, the option, the

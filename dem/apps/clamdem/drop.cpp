@@ -230,6 +230,11 @@ void write_series(const std::filesystem::path& dir, const experiments::DropResul
 
 }  // namespace
 
+void check_drop_file(const std::filesystem::path& file)
+{
+    (void)read_input(file);
+}
+
 int cmd_drop(int argc, char** argv)
 {
     std::filesystem::path file, out_override;

@@ -139,15 +139,22 @@ Stats stats(const std::vector<double>& v)
     return s;
 }
 
+// No runs: null figures (not zeros); one run: no sd.
 io::Json stats_json(const Stats& s)
 {
     io::Json j = io::Json::object();
     j["n"] = s.n;
-    j["min"] = s.min;
-    j["mean"] = s.mean;
-    j["max"] = s.max;
-    j["sd"] = s.sd;
+    j["min"] = s.n ? io::Json(s.min) : io::Json();
+    j["mean"] = s.n ? io::Json(s.mean) : io::Json();
+    j["max"] = s.n ? io::Json(s.max) : io::Json();
+    j["sd"] = s.n > 1 ? io::Json(s.sd) : io::Json();
     return j;
+}
+
+// A CSV field of the figure, empty without runs.
+std::string field(std::size_t n, double v, int digits)
+{
+    return n ? g(v, digits) : std::string();
 }
 
 // The shell-shell normal strength the drop would use: the base drop YAML's
@@ -155,8 +162,15 @@ io::Json stats_json(const Stats& s)
 double base_shell_strength(const YAML::Node& drop, const fs::path& model_dir, const std::string& where)
 {
     if (drop["physics"] && drop["physics"]["bonds"] && drop["physics"]["bonds"]["shell-shell"] &&
-        drop["physics"]["bonds"]["shell-shell"]["normal_strength"])
-        return drop["physics"]["bonds"]["shell-shell"]["normal_strength"].as<double>();
+        drop["physics"]["bonds"]["shell-shell"]["normal_strength"]) {
+        const YAML::Node v = drop["physics"]["bonds"]["shell-shell"]["normal_strength"];
+        try {
+            return v.as<double>();
+        } catch (const YAML::Exception&) {
+            throw InputError(where + ":" + std::to_string(v.Mark().line + 1)
+                             + ": physics.bonds.shell-shell.normal_strength: expected a number");
+        }
+    }
     const YAML::Node m = YAML::LoadFile((model_dir / "model.yaml").string());
     const YAML::Node types = m["physics"]["bonds"]["types"];
     for (const auto& t : types)
@@ -230,6 +244,7 @@ int cmd_drop_batch(int argc, char** argv)
         throw InputError(file.string() + ": base " + base_file.string() + ": " + e.what());
     }
     if (!base.IsMap() || !base["model"]) throw InputError(base_file.string() + ": not a drop file (no model:)");
+    check_drop_file(base_file);  // its mistakes once, with its own lines, not in every run
     const fs::path model_dir = fs::weakly_canonical(base_file.parent_path() / base["model"].as<std::string>());
     if (!fs::exists(model_dir / "model.yaml"))
         throw InputError(base_file.string() + ": model " + model_dir.string() +
@@ -238,7 +253,7 @@ int cmd_drop_batch(int argc, char** argv)
     base["output"]["vtk_interval"] = g(vtk_interval);
     // The batch reports no energies: the tally is off unless the base asks for it.
     if (!base["output"]["dissipation_tally"]) base["output"]["dissipation_tally"] = false;
-    const double strength0 = strength_cv > 0 ? base_shell_strength(base, model_dir, file.string()) : 0;
+    const double strength0 = strength_cv > 0 ? base_shell_strength(base, model_dir, base_file.string()) : 0;
     const double sig = std::sqrt(std::log1p(strength_cv * strength_cv)), mu = -0.5 * sig * sig;
     const double sig_size = std::sqrt(std::log1p(size_cv * size_cv)), mu_size = -0.5 * sig_size * sig_size;
 
@@ -402,8 +417,9 @@ int cmd_drop_batch(int argc, char** argv)
         }
     const Stats sm = stats(meas), sr = stats(raw);
     csv = "quantity,n,min_N,mean_N,max_N,sd_N\n";
-    csv += "model_measured," + std::to_string(sm.n) + "," + g(sm.min, 6) + "," + g(sm.mean, 6) + "," + g(sm.max, 6) + "," + g(sm.sd, 4) + "\n";
-    csv += "model_raw," + std::to_string(sr.n) + "," + g(sr.min, 6) + "," + g(sr.mean, 6) + "," + g(sr.max, 6) + "," + g(sr.sd, 4) + "\n";
+    for (const auto& [name, st] : {std::pair<const char*, const Stats&>{"model_measured", sm}, {"model_raw", sr}})
+        csv += std::string(name) + "," + std::to_string(st.n) + "," + field(st.n, st.min, 6) + "," + field(st.n, st.mean, 6)
+               + "," + field(st.n, st.max, 6) + "," + field(st.n > 1, st.sd, 4) + "\n";
     csv += "paper_measured,10," + g(paper_force_min) + "," + g(paper_force_mean) + "," + g(paper_force_max) + ",\n";
     csv += "paper_simulated,1,," + g(paper_force_sim) + ",,\n";
     io::write_file_atomic(out / "peak_force.csv", csv);

@@ -1,5 +1,6 @@
 // Comparison tables, plots and report sections (mvm_report.hpp).
 #include "mvm_report.hpp"
+#include "commands.hpp"
 
 #include "dem/core/types.hpp"
 #include "dem/effects/effect.hpp"
@@ -81,6 +82,7 @@ fs::path self_exe()
 study::ComparisonModel load_model(const fs::path& file, int parallel_override)
 {
     study::ComparisonModel m = study::read_comparison_model(file);
+    check_drop_file(m.drop_file);  // its mistakes once, with its own lines, not in every run
     m.exe = self_exe();
     m.salt = study::program_fingerprint(m.exe.string());
     if (parallel_override > 0) m.run.parallel = parallel_override;

@@ -129,6 +129,7 @@ RunSettings load_case_text(const std::string& text, const std::string& name, con
 static RunSettings load_case_node(YAML::Node root, const std::string& fname, const std::filesystem::path& base,
                                   Simulation& sim)
 {
+    check_unique_keys(root, fname);
     const Ctx top{fname, root, ""};
     top.keys({"materials", "interactions", "contact", "bonds", "particles", "walls", "gravity", "time", "neighbour",
               "output", "threads"});
@@ -138,8 +139,6 @@ static RunSettings load_case_node(YAML::Node root, const std::string& fname, con
     if (!mats.node().IsMap() || mats.node().size() == 0) mats.fail("expected at least one named material");
     for (const auto& kv : mats.node()) {
         const std::string name = kv.first.as<std::string>();
-        if (sim.materials.find(name) >= 0)
-            Ctx(fname, kv.first, "materials." + name).fail("material '" + name + "' is defined twice");
         const Ctx m = mats.child(name);
         m.keys({"density", "shear_modulus", "poisson_ratio"});
         Material mat{name, required(m, "density").num(0, 1e5, true), required(m, "shear_modulus").num(0, 1e15, true),

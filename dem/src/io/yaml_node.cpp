@@ -7,24 +7,45 @@
 
 namespace dem::io {
 
+void check_unique_keys(const YAML::Node& node, const std::string& file, const std::string& path)
+{
+    if (node.IsMap()) {
+        std::set<std::string> seen;
+        for (const auto& kv : node) {
+            const std::string k = kv.first.Scalar();
+            const std::string p = path.empty() ? k : path + "." + k;
+            if (!seen.insert(k).second) YamlNode(file, kv.first, p).fail("key '" + k + "' is given twice");
+            check_unique_keys(kv.second, file, p);
+        }
+    } else if (node.IsSequence()) {
+        for (std::size_t i = 0; i < node.size(); ++i) check_unique_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+    }
+}
+
 YamlNode YamlNode::load(const std::filesystem::path& file)
 {
+    YAML::Node root;
     try {
-        return YamlNode(file.string(), YAML::LoadFile(file.string()));
+        root = YAML::LoadFile(file.string());
     } catch (const YAML::BadFile&) {
         throw InputError(file.string() + ": cannot open the file");
     } catch (const YAML::ParserException& e) {
         throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
     }
+    check_unique_keys(root, file.string());
+    return YamlNode(file.string(), root);
 }
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& name)
 {
+    YAML::Node root;
     try {
-        return YamlNode(name, YAML::Load(text));
+        root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
         throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
     }
+    check_unique_keys(root, name);
+    return YamlNode(name, root);
 }
 
 std::string YamlNode::where() const
@@ -65,13 +86,9 @@ YamlNode YamlNode::required(const std::string& key) const
 void YamlNode::keys(std::initializer_list<const char*> valid) const
 {
     if (!node_.IsMap()) fail("expected a mapping of keys");
-    std::set<std::string> ok(valid.begin(), valid.end()), seen;
+    std::set<std::string> ok(valid.begin(), valid.end());
     for (const auto& kv : node_) {
         const std::string k = kv.first.as<std::string>();
-        // YAML forbids a key twice in one mapping; yaml-cpp keeps both and
-        // reads the first.
-        if (!seen.insert(k).second)
-            YamlNode(file_, kv.first, path_.empty() ? k : path_ + "." + k).fail("key '" + k + "' is given twice");
         if (ok.count(k)) continue;
         std::string list;
         for (const auto* v : valid) list += (list.empty() ? "" : ", ") + std::string(v);

@@ -98,15 +98,17 @@ TEST_CASE("Bad case files give errors with file, line and key", "[io][config]")
         const auto m = err(replace(good, "restitution: 0.22, ", ""));
         CHECK_THAT(m, Catch::Contains(":5:") && Catch::Contains("missing required key 'restitution'"));
     }
-    SECTION("a key given twice")
+    SECTION("a key given twice, also in a map of free names")
     {
         const auto m = err(replace(good, "density: 2600", "density: 2600, density: 2700"));
         CHECK_THAT(m, Catch::Contains(":2:") && Catch::Contains("materials.shell.density: key 'density' is given twice"));
+        const auto r = err(replace(good, "time: {step: 1.0e-7, end: 1.0e-5}", "time: {step: 1.0e-7, end: 1.0e-5}\ncontact: {rolling_coeffs: {a: 1, a: 2}}"));
+        CHECK_THAT(r, Catch::Contains(":13:") && Catch::Contains("contact.rolling_coeffs.a: key 'a' is given twice"));
     }
     SECTION("a material defined twice")
     {
         const auto m = err(replace(good, "  steel:", "  shell: {density: 1, shear_modulus: 1, poisson_ratio: 0.3}\n  steel:"));
-        CHECK_THAT(m, Catch::Contains(":3:") && Catch::Contains("material 'shell' is defined twice"));
+        CHECK_THAT(m, Catch::Contains(":3:") && Catch::Contains("materials.shell: key 'shell' is given twice"));
     }
     SECTION("a list that is not a list")
     {

@@ -18,6 +18,12 @@
 
 namespace dem::io {
 
+/// YAML forbids a key twice in one mapping, but yaml-cpp keeps both and
+/// reads the first: an InputError "file:line: path: key 'k' is given twice"
+/// for the first such key anywhere below `node`. YamlNode::load and parse
+/// call it; so does io::load_case.
+void check_unique_keys(const YAML::Node& node, const std::string& file, const std::string& path = "");
+
 class YamlNode {
 public:
     YamlNode(std::string file, YAML::Node node, std::string path = "")
