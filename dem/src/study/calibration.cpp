@@ -1,3 +1,4 @@
+#include "dem/io/yaml_node.hpp"
 #include "dem/study/calibration.hpp"
 
 #include "dem/core/types.hpp"
@@ -218,6 +219,7 @@ Study parse_study(const fs::path& file)
     } catch (const YAML::Exception& e) {
         throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
+    io::check_unique_keys(root, file.string());
     const Y top{file.string(), root, ""};
     top.keys({"name", "output", "target", "factors", "response", "stages"});
     s.name = top.has("name") ? top.child("name").str() : s.file.stem().string();
@@ -247,7 +249,15 @@ Study parse_study(const fs::path& file)
         if (f.has("keys")) {
             for (const auto& k : f.child("keys").strings()) sf.keys.push_back(k);
         }
-        if (f.has("fixed")) sf.fixed = f.child("fixed").num();
+        if (f.has("fixed")) {
+            sf.fixed = f.child("fixed").num();
+            if (!(sf.fixed >= std::min(sf.f.low, sf.f.high) && sf.fixed <= std::max(sf.f.low, sf.f.high))) {
+                std::ostringstream m;
+                m << "the fixed value " << sf.fixed << " is outside the factor's range [" << sf.f.low << ", " << sf.f.high
+                  << "]";
+                f.child("fixed").fail(m.str());
+            }
+        }
         try {
             sf.f.check();
         } catch (const std::invalid_argument& e) {
@@ -326,6 +336,45 @@ Study parse_study(const fs::path& file)
             }
         }
         s.stages.push_back(sg);
+    }
+    // Each stage's references and values, before any run: a mistake in a
+    // late stage would otherwise show after the earlier stages' drops. (The
+    // stages read them again, with the same ranges, when they run.)
+    std::map<std::string, std::string> type_of;  // the earlier stages
+    for (const Stage& sg : s.stages) {
+        const Y& g = sg.y;
+        auto earlier = [&](const char* key, std::initializer_list<const char*> types) {
+            if (!g.has(key)) return;
+            const Y at = g.child(key);
+            const auto it = type_of.find(at.str());
+            if (it == type_of.end()) at.fail("no earlier stage named '" + at.str() + "'");
+            for (const auto* t : types)
+                if (it->second == t) return;
+            at.fail("stage '" + at.str() + "' is a " + it->second + " stage, which cannot be used here");
+        };
+        if (g.has("factors")) {
+            const Y fy = g.child("factors");
+            for (const auto& n : fy.strings()) s.factor_index(fy, n);
+        }
+        if (g.has("units")) g.child("units").choice({"coded", "actual"});
+        if (g.has("allow_design_errors")) g.child("allow_design_errors").boolean();
+        if (sg.type == "pb" && g.has("runs")) g.child("runs").integer(12, 24);
+        if (sg.type == "steepest") {
+            earlier("from", {"pb", "factorial"});
+            if (g.has("steps")) g.child("steps").integer(1, 100);
+            if (g.has("step")) g.child("step").num(1e-6, 100);
+            if (g.has("direction")) g.child("direction").choice({"auto", "ascent", "descent"});
+            if (g.has("clamp")) g.child("clamp").boolean();
+        }
+        if (sg.type == "bbd" || sg.type == "ccd") {
+            earlier("box_from", {"steepest"});
+            if (g.has("centre_points")) g.child("centre_points").integer(0, 100);
+            if (sg.type == "ccd" && g.has("alpha")) g.child("alpha").choice({"face_centred", "rotatable"});
+        }
+        if (sg.type == "optimise") earlier("from", {"bbd", "ccd"});
+        if (sg.type == "verify") earlier("from", {"optimise"});
+        if ((sg.type == "optimise" || sg.type == "verify") && !g.has("from")) g.fail("missing required key 'from'");
+        type_of[sg.name] = sg.type;
     }
     return s;
 }
