@@ -83,6 +83,7 @@ struct DropInput {
     experiments::DropSettings s;
     double time_step = 0, vtk_interval = 0;
     std::string time_step_where;  // file:line: time.step, for the time-step guard
+    std::string physics_where;    // file:line: physics, for errors of the generated case
     int threads = 0;
     std::string physics_override, resolved;
 };
@@ -148,6 +149,7 @@ DropInput read_input(const std::filesystem::path& file)
         YAML::Emitter em;
         em << ph.node();
         in.physics_override = em.c_str();
+        in.physics_where = ph.where();
     }
     {
         const io::YamlNode o = top.section("output");
@@ -288,7 +290,15 @@ int cmd_drop(int argc, char** argv)
             std::filesystem::path p;
             ~Remove() { std::error_code ec; std::filesystem::remove_all(p, ec); }
         } remove_check{check};
-        io::load_case(experiments::write_drop_case(model, s, in.physics_override, dt, check), sim);
+        try {
+            io::load_case(experiments::write_drop_case(model, s, in.physics_override, dt, check), sim);
+        } catch (const InputError& e) {
+            // The generated case (the model's physics, merged with the drop
+            // file's `physics`) names its own lines: say where it came from.
+            if (in.physics_where.empty()) throw;
+            throw InputError(in.physics_where + ": with this override, the drop case of model " + in.model.string()
+                             + " is refused: " + e.what());
+        }
         if (!auto_dt) sim.settings.time_step_source = in.time_step_where;  // the step is the user's
         sim.initialise();
     }

@@ -105,6 +105,13 @@ void merge_physics(YAML::Node base, const YAML::Node& over, const std::string& p
             }
             continue;
         }
+        if (path == "materials" && !base[key] && !(kv.second.IsMap() && kv.second["density"] && kv.second["shear_modulus"]
+                                                     && kv.second["poisson_ratio"])) {
+            std::string names;
+            for (const auto& m : base) names += (names.empty() ? "" : ", ") + m.first.as<std::string>();
+            throw InputError("physics override materials." + key + ": the model has no material '" + key + "' (its materials: "
+                             + names + "); a new material needs density, shear_modulus and poisson_ratio");
+        }
         if (kv.second.IsMap() && base[key].IsMap()) merge_physics(base[key], kv.second, path.empty() ? key : path + "." + key);
         else base[key] = kv.second;
     }
