@@ -212,6 +212,7 @@ int cmd_drop_batch(int argc, char** argv)
         for (std::size_t i = 0; i < hs.size(); ++i) heights.push_back(hs.item(i).num(0.01, 10));
     } else {
         const io::YamlNode hs = top.section("heights");
+        if (!hs.is_map()) hs.fail("expected a list of heights [m], e.g. [0.95, 1.15, 1.30], or {from, to, step}");
         hs.keys({"from", "to", "step"});
         const double from = hs.get("from", 0.95, 0.01, 10), to = hs.get("to", 1.35, 0.01, 10);
         const double step = hs.get("step", 0.05, 0, 10, true);

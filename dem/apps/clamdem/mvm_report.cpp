@@ -182,7 +182,8 @@ std::vector<std::string> write_comparison(const fs::path& dir, const study::Meas
         for (std::size_t k = 0; k < models.size(); ++k) {
             plot::Figure f;
             f.title = "Residuals vs " + cn + ": " + models[k].label;
-            f.x_axis.label = cn + " (SI)";
+            // Conditions are read in SI (measurements.hpp): a height is in m.
+            f.x_axis.label = cn + (cn == "height" ? " (m)" : " (SI)");
             f.y_axis.label = "z";
             f.series = series_per_observable(
                 observables, models[k].stats.rows,
