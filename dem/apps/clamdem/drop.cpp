@@ -71,6 +71,7 @@
 #include <cstring>
 #include <iostream>
 #include <omp.h>
+#include <unistd.h>
 
 namespace clamdem {
 
@@ -230,11 +231,39 @@ void write_series(const std::filesystem::path& dir, const experiments::DropResul
     plot::write_svg(dir / "measured.svg", g);
 }
 
+// Loads the DEM case of the drop, made in the folder `scratch` (removed
+// after), into `sim` (not initialised). An error of the generated case (the
+// model's physics merged with the drop file's `physics`) names its own
+// lines, so it is given with the drop file's `physics` too.
+void load_checked_case(const DropInput& in, const clam::ClamModel& model, double dt, const std::filesystem::path& scratch,
+                       Simulation& sim)
+{
+    struct Remove {
+        std::filesystem::path p;
+        ~Remove() { std::error_code ec; std::filesystem::remove_all(p, ec); }
+    } remove_scratch{scratch};
+    try {
+        io::load_case(experiments::write_drop_case(model, in.s, in.physics_override, dt, scratch), sim);
+    } catch (const InputError& e) {
+        if (in.physics_where.empty()) throw;
+        throw InputError(in.physics_where + ": with this override, the drop case of model " + in.model.string()
+                         + " is refused: " + e.what());
+    }
+}
+
 }  // namespace
 
 void check_drop_file(const std::filesystem::path& file)
 {
     (void)read_input(file);
+}
+
+void check_drop_case(const std::filesystem::path& file)
+{
+    const DropInput in = read_input(file);
+    Simulation sim;
+    load_checked_case(in, clam::read_model(in.model), 1e-12,
+                      std::filesystem::temp_directory_path() / ("clamdem_check_" + std::to_string(::getpid())), sim);
 }
 
 int cmd_drop(int argc, char** argv)
@@ -284,24 +313,9 @@ int cmd_drop(int argc, char** argv)
     const bool auto_dt = !(dt > 0);
     if (auto_dt) dt = 1e-12;
     Simulation sim;
-    {
-        const std::filesystem::path check = dir / ".check";
-        struct Remove {
-            std::filesystem::path p;
-            ~Remove() { std::error_code ec; std::filesystem::remove_all(p, ec); }
-        } remove_check{check};
-        try {
-            io::load_case(experiments::write_drop_case(model, s, in.physics_override, dt, check), sim);
-        } catch (const InputError& e) {
-            // The generated case (the model's physics, merged with the drop
-            // file's `physics`) names its own lines: say where it came from.
-            if (in.physics_where.empty()) throw;
-            throw InputError(in.physics_where + ": with this override, the drop case of model " + in.model.string()
-                             + " is refused: " + e.what());
-        }
-        if (!auto_dt) sim.settings.time_step_source = in.time_step_where;  // the step is the user's
-        sim.initialise();
-    }
+    load_checked_case(in, model, dt, dir / ".check", sim);
+    if (!auto_dt) sim.settings.time_step_source = in.time_step_where;  // the step is the user's
+    sim.initialise();
     const TimeStepReport tr = sim.time_step_report();
     if (auto_dt) {
         dt = tr.allowed;

@@ -37,6 +37,14 @@ std::string fmt(double v)
 
 }  // namespace
 
+YAML::Node drop_with_parameters(const ComparisonModel& m)
+{
+    YAML::Node d = YAML::Clone(m.drop);
+    for (const ModelParameter& p : m.parameters)
+        for (const auto& key : p.keys) set_path(d, key, p.value);
+    return d;
+}
+
 ComparisonModel read_comparison_model(const fs::path& file)
 {
     const io::YamlNode top = io::YamlNode::load(file);

@@ -77,6 +77,9 @@ struct ComparisonModel {
 };
 
 ComparisonModel read_comparison_model(const std::filesystem::path& file);
+/// The model's drop input with every parameter set to its value (its keys,
+/// dotted paths, created where missing): for checking the keys and values.
+YAML::Node drop_with_parameters(const ComparisonModel& m);
 
 /// The names of the observables a drop run predicts.
 const std::vector<std::string>& drop_observables();
