@@ -75,7 +75,11 @@ clam::BuildSettings read_settings(const std::filesystem::path& file, std::filesy
             s.surface_subdivisions = static_cast<int>(g.get_int("subdivisions", 5, 2, 7));
         } else {
             s.outer_stl = base / g.required("outer_stl").str();
-            if (g.has("flesh_stl")) s.flesh_stl = base / g.child("flesh_stl").str();
+            if (!std::filesystem::is_regular_file(s.outer_stl)) g.child("outer_stl").fail("no such file: " + s.outer_stl.string());
+            if (g.has("flesh_stl")) {
+                s.flesh_stl = base / g.child("flesh_stl").str();
+                if (!std::filesystem::is_regular_file(s.flesh_stl)) g.child("flesh_stl").fail("no such file: " + s.flesh_stl.string());
+            }
             s.stl_scale = g.get("scale", 1.0, 0, 1e3, true);
         }
     }
@@ -109,6 +113,8 @@ clam::BuildSettings read_settings(const std::filesystem::path& file, std::filesy
         s.measured_mass = m.get("measured", s.measured_mass, 0, 100, true);
         s.match_mass = m.get_bool("match", false);
     }
+    if (top.has("physics_file") && !std::filesystem::is_regular_file(base / top.child("physics_file").str()))
+        top.child("physics_file").fail("no such file: " + (base / top.child("physics_file").str()).string());
     s.physics_yaml = top.has("physics_file") ? read_text(base / top.child("physics_file").str())
                                              : clam::default_physics_yaml();
     {

@@ -98,6 +98,8 @@ DropInput read_input(const std::filesystem::path& file)
     DropInput in;
     auto& s = in.s;
     in.model = base / top.required("model").str();
+    if (!std::filesystem::is_regular_file(in.model / "model.yaml"))
+        top.child("model").fail("no clam model in " + in.model.string() + " (no model.yaml; build it with `clamdem build`)");
     s.height = top.get("height", s.height, 0.01, 10);
     s.orientation = top.get_choice("orientation", s.orientation, {"flat", "anterior", "posterior", "dorsal", "ventral", "random"});
     s.seed = static_cast<std::uint64_t>(top.get_int("seed", 1, 0, 1L << 53));

@@ -92,7 +92,12 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
         tb.keys({"file", "observable", "unit", "value", "uncertainty", "minimum", "maximum", "count", "n_specimens",
                  "conditions"});
         const std::filesystem::path csv = file.parent_path() / tb.required("file").str();
-        const auto rows = io::read_csv(csv);
+        std::vector<std::vector<std::string>> rows;
+        try {
+            rows = io::read_csv(csv);
+        } catch (const std::exception& x) {
+            tb.child("file").fail(x.what());
+        }
         if (rows.size() < 2) tb.child("file").fail(csv.string() + " has no data rows");
         std::map<std::string, std::size_t> col;
         for (std::size_t k = 0; k < rows[0].size(); ++k) col[rows[0][k]] = k;
