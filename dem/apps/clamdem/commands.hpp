@@ -24,9 +24,10 @@ int cmd_synth(int argc, char** argv);      // synth.cpp: clamdem synth synth.yam
 /// dem::InputError naming its file and line (drop.cpp). For the commands
 /// that run many drops from one base file: before the first run.
 void check_drop_file(const std::filesystem::path& file);
-/// check_drop_file, and the DEM case the drop makes of its model (the
-/// physics with the drop file's override: names, keys, ranges).
-void check_drop_case(const std::filesystem::path& file);
+/// For drop input as YAML text (messages name `name`; relative paths from
+/// `base`): check_drop_file, and the DEM case the drop makes of its model
+/// (the physics with the drop's override: names, keys, ranges).
+void check_drop_case(const std::string& yaml, const std::string& name, const std::filesystem::path& base);
 
 /// The value of an option "--name X" that must be a number in [lo, hi];
 /// anything else throws dem::InputError naming the command, the option, the

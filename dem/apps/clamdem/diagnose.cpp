@@ -148,10 +148,10 @@ int cmd_diagnose(int argc, char** argv)
             holdouts.push_back({h.substr(0, eq), h.substr(eq + 1)});
         } else if (a == "--candidates") {
             only = split(option_value("diagnose", argc, argv, i));
-            for (const auto& c : only) effects::find(c);
+            for (const auto& c : only) effects::find(c, "clamdem diagnose: --candidates");
         } else if (a == "--without") {
             without = split(option_value("diagnose", argc, argv, i));
-            for (const auto& c : without) effects::find(c);
+            for (const auto& c : without) effects::find(c, "clamdem diagnose: --without");
         } else if (a == "--bootstrap") {
             opt.bootstrap = static_cast<int>(whole_option("diagnose", "--bootstrap", option_value("diagnose", argc, argv, i), 0, 100000));
         } else if (a == "--seed") {

@@ -89,12 +89,11 @@ struct DropInput {
     std::string physics_override, resolved;
 };
 
-DropInput read_input(const std::filesystem::path& file)
+// The drop input `top`; relative paths are taken from `base`.
+DropInput read_input(const io::YamlNode& top, const std::filesystem::path& base)
 {
-    const io::YamlNode top = io::YamlNode::load(file);
     top.keys({"model", "height", "orientation", "seed", "gap", "settle_time", "max_time", "time", "force_interval",
               "fracture", "plate", "air_drag", "specimen", "tilt", "measurement", "physics", "output", "threads"});
-    const auto base = file.parent_path();
     DropInput in;
     auto& s = in.s;
     in.model = base / top.required("model").str();
@@ -233,6 +232,11 @@ void write_series(const std::filesystem::path& dir, const experiments::DropResul
     plot::write_svg(dir / "measured.svg", g);
 }
 
+DropInput read_input(const std::filesystem::path& file)
+{
+    return read_input(io::YamlNode::load(file), file.parent_path());
+}
+
 // Loads the DEM case of the drop, made in the folder `scratch` (removed
 // after), into `sim` (not initialised). An error of the generated case (the
 // model's physics merged with the drop file's `physics`) names its own
@@ -260,9 +264,9 @@ void check_drop_file(const std::filesystem::path& file)
     (void)read_input(file);
 }
 
-void check_drop_case(const std::filesystem::path& file)
+void check_drop_case(const std::string& yaml, const std::string& name, const std::filesystem::path& base)
 {
-    const DropInput in = read_input(file);
+    const DropInput in = read_input(io::YamlNode::parse(yaml, name), base);
     Simulation sim;
     load_checked_case(in, clam::read_model(in.model), 1e-12,
                       std::filesystem::temp_directory_path() / ("clamdem_check_" + std::to_string(::getpid())), sim);

@@ -3,7 +3,6 @@
 #include "commands.hpp"
 
 #include "dem/core/types.hpp"
-#include <unistd.h>
 #include "dem/effects/effect.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/svg_plot.hpp"
@@ -88,23 +87,15 @@ study::ComparisonModel load_model(const fs::path& file, int parallel_override)
         // The parameters' keys and values, in the drop input they edit: a
         // misspelt key would otherwise only be set (and refused) in the
         // sensitivity runs, or never.
-        const fs::path probe = fs::temp_directory_path() / ("clamdem_parameters_" + std::to_string(::getpid()) + ".yaml");
-        {
-            YAML::Emitter em;
-            em.SetDoublePrecision(17);
-            em << study::drop_with_parameters(m);
-            io::write_file_atomic(probe, std::string(em.c_str()) + "\n");
-        }
+        YAML::Emitter em;
+        em.SetDoublePrecision(17);
+        em << study::drop_with_parameters(m);
         try {
-            check_drop_case(probe);
+            check_drop_case(em.c_str(), "(the drop input with the parameters)", m.drop_file.parent_path());
         } catch (const InputError& e) {
-            std::error_code ec;
-            fs::remove(probe, ec);
             throw InputError(m.file.string() + ": parameters, set to their values in " + m.drop_file.string() + ": "
                              + e.what());
         }
-        std::error_code ec;
-        fs::remove(probe, ec);
     }
     m.exe = self_exe();
     m.salt = study::program_fingerprint(m.exe.string());

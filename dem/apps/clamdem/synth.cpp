@@ -109,13 +109,7 @@ int cmd_synth(int argc, char** argv)
             for (const auto& kv : h.node()) {
                 const std::string n = kv.first.as<std::string>();
                 const double s = h.child(n).num();
-                const effects::Effect* e = nullptr;
-                try {
-                    e = &effects::find(n);
-                } catch (const InputError& x) {
-                    h.child(n).fail(x.what());
-                }
-                effects::check_strength(*e, s, h.child(n).where());
+                effects::check_strength(effects::find(n, h.child(n).where()), s, h.child(n).where());
                 hidden[n] = s;
             }
     }

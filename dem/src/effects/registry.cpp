@@ -30,12 +30,12 @@ const std::vector<Effect>& registry()
     return all;
 }
 
-const Effect& find(const std::string& name)
+const Effect& find(const std::string& name, const std::string& where)
 {
     for (const auto& e : registry())
         if (e.name == name) return e;
     std::ostringstream m;
-    m << "unknown effect '" << name << "'; the effects are:";
+    m << where << (where.empty() ? "" : ": ") << "unknown effect '" << name << "'; the effects are:";
     for (const auto& e : registry()) m << ' ' << e.name;
     throw InputError(m.str());
 }

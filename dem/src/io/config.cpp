@@ -10,7 +10,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <memory>
 #include <set>
 #include <sstream>
 
@@ -50,13 +49,13 @@ std::string fmt_num(double v)
 
 void read_particles_file(const Ctx& c, const std::filesystem::path& file, double rc_factor, Simulation& sim)
 {
-    std::unique_ptr<CsvRecords> read;
-    try {
-        read = std::make_unique<CsvRecords>(file);
-    } catch (const IoError& e) {
-        c.fail(e.what());
-    }
-    const CsvRecords& rows = *read;
+    const CsvRecords rows = [&] {
+        try {
+            return CsvRecords(file);
+        } catch (const IoError& e) {
+            c.fail(e.what());  // a missing file, named with the case's key
+        }
+    }();
     std::map<Id, std::string> first_row;  // id -> file:line, for duplicates
     for (const char* need : {"id", "material", "x", "y", "z", "radius"})
         if (!rows.has(need)) c.fail("particle file " + file.string() + " has no column '" + need + "'");
@@ -97,40 +96,24 @@ void read_particles_file(const Ctx& c, const std::filesystem::path& file, double
 
 }  // namespace
 
-// The case from its parsed YAML (fname: for messages; base: relative files).
-static RunSettings load_case_node(YAML::Node root, const std::string& fname, const std::filesystem::path& base,
-                                  Simulation& sim);
+// The case from its YAML (relative files are taken from `base`).
+static RunSettings load_case_node(const Ctx& top, const std::filesystem::path& base, Simulation& sim);
 
 RunSettings load_case(const std::filesystem::path& file, Simulation& sim)
 {
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(file.string());
-    } catch (const YAML::BadFile&) {
-        throw InputError(file.string() + ": cannot open the case file");
-    } catch (const YAML::ParserException& e) {
-        throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-    }
-    return load_case_node(root, file.string(), file.parent_path(), sim);
+    return load_case_node(Ctx::load(file), file.parent_path(), sim);
 }
 
 RunSettings load_case_text(const std::string& text, const std::string& name, const std::filesystem::path& base,
                            Simulation& sim)
 {
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-    }
-    return load_case_node(root, name, base, sim);
+    return load_case_node(Ctx::parse(text, name), base, sim);
 }
 
-static RunSettings load_case_node(YAML::Node root, const std::string& fname, const std::filesystem::path& base,
-                                  Simulation& sim)
+static RunSettings load_case_node(const Ctx& top, const std::filesystem::path& base, Simulation& sim)
 {
-    check_unique_keys(root, fname);
-    const Ctx top{fname, root, ""};
+    const std::string& fname = top.file();
+    YAML::Node root = top.node();
     top.keys({"materials", "interactions", "contact", "bonds", "particles", "walls", "gravity", "time", "neighbour",
               "output", "threads"});
 

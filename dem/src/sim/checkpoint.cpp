@@ -4,7 +4,8 @@
 // What is stored: time, step, the particle state (with the body tags),
 // every bond with its history, the contact pairs in touch with their
 // histories (keyed by global ids), the plane and mesh contact histories, the energy accounts, the
-// break events, and in trailing blocks the dissipation tally and the wall peaks. The neighbour lists are rebuilt on restart; since forces are
+// break events, and in trailing blocks the dissipation tally and the wall peaks.
+// The neighbour lists are rebuilt on restart; since forces are
 // gathered in global-id order and only touching pairs contribute, the
 // continued run is bit-identical to an uninterrupted one (same thread count
 // or not: results do not depend on it).

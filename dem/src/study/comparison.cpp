@@ -76,13 +76,7 @@ ComparisonModel read_comparison_model(const fs::path& file)
         if (!e.is_map()) e.fail("expected {effect_name: strength}");
         for (const auto& kv : e.node()) {
             const std::string name = kv.first.as<std::string>();
-            const effects::Effect* found = nullptr;
-            try {
-                found = &effects::find(name);
-            } catch (const InputError& x) {
-                e.child(name).fail(x.what());
-            }
-            const effects::Effect& eff = *found;
+            const effects::Effect& eff = effects::find(name, e.child(name).where());
             const double s = e.child(name).num();
             effects::check_strength(eff, s, e.child(name).where());
             m.effects[name] = s;

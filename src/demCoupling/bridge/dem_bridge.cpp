@@ -312,6 +312,7 @@ void DemBridge::advance(long n, double dt)
     if (dt > allowed * (1 + 1e-12) && !m.sim.settings.allow_unsafe_time_step)
         throw std::runtime_error("DEM step " + fmt(dt) + " s exceeds the allowed " + fmt(allowed) + " s (set by "
                                  + time_step_limit() + ")");
+    if (dt != m.sim.settings.time_step) m.sim.settings.time_step_source.clear();  // no longer the case file's
     m.sim.settings.time_step = dt;
     m.sim.advance(n);  // n steps, as step() gives them
     try {

@@ -55,8 +55,9 @@ struct Effect {
 /// Every registered effect, in the order of effects.def.
 const std::vector<Effect>& registry();
 
-/// The effect called `name`; InputError listing the names otherwise.
-const Effect& find(const std::string& name);
+/// The effect called `name`; else an InputError listing the effects, after
+/// `where` ("file:line: key", as YamlNode::where()) when given.
+const Effect& find(const std::string& name, const std::string& where = "");
 
 /// Checks 0 <= s <= max_strength; InputError naming `where`, the effect and the range.
 void check_strength(const Effect& e, double s, const std::string& where);
