@@ -122,11 +122,20 @@ long YamlNode::integer(long lo, long hi) const
 
 std::string YamlNode::str() const
 {
+    if (!node_.IsScalar()) fail("expected a text value");
     try {
         return node_.as<std::string>();
     } catch (const YAML::Exception&) {
         fail("expected a string");
     }
+}
+
+std::vector<std::string> YamlNode::strings() const
+{
+    if (!node_.IsSequence()) fail("expected a list");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(item(i).str());
+    return out;
 }
 
 std::string YamlNode::choice(std::initializer_list<const char*> valid) const

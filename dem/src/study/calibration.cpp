@@ -38,92 +38,8 @@ namespace {
 
 constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
 
-// ---- strict YAML access, as in io/config.cpp --------------------------------
-struct Y {
-    std::string file;
-    YAML::Node node;
-    std::string path;
-
-    std::string where() const
-    {
-        const auto m = node.Mark();
-        return file + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : "") + ": " + (path.empty() ? "(top)" : path);
-    }
-    [[noreturn]] void fail(const std::string& msg) const { throw InputError(where() + ": " + msg); }
-    bool has(const std::string& k) const { return node.IsMap() && node[k] && !node[k].IsNull(); }
-    Y child(const std::string& k) const { return Y{file, node[k], path.empty() ? k : path + "." + k}; }
-    Y req(const std::string& k) const
-    {
-        if (!has(k)) fail("missing required key '" + k + "'");
-        return child(k);
-    }
-    Y item(std::size_t i) const { return Y{file, node[i], path + "[" + std::to_string(i) + "]"}; }
-    std::size_t size() const { return node.size(); }
-    void keys(std::initializer_list<const char*> valid) const
-    {
-        if (!node.IsMap()) fail("expected a mapping of keys");
-        std::set<std::string> ok(valid.begin(), valid.end());
-        for (const auto& kv : node) {
-            const std::string k = kv.first.as<std::string>();
-            if (!ok.count(k)) {
-                std::string l;
-                for (const auto* v : valid) l += (l.empty() ? "" : ", ") + std::string(v);
-                Y{file, kv.first, path.empty() ? k : path + "." + k}.fail("unknown key '" + k + "'; valid keys: " + l);
-            }
-        }
-    }
-    double num(double lo = -HUGE_VAL, double hi = HUGE_VAL) const
-    {
-        double v = 0;
-        try {
-            v = node.as<double>();
-        } catch (const YAML::Exception&) {
-            fail("expected a number");
-        }
-        if (!std::isfinite(v) || v < lo || v > hi) {
-            std::ostringstream m;
-            m << "value " << v << " is outside the accepted range [" << lo << ", " << hi << "]";
-            fail(m.str());
-        }
-        return v;
-    }
-    int integer(int lo, int hi) const
-    {
-        const double v = num(lo, hi);
-        if (v != std::floor(v)) fail("expected an integer");
-        return static_cast<int>(v);
-    }
-    std::string str() const
-    {
-        if (!node.IsScalar()) fail("expected a text value");
-        return node.as<std::string>();
-    }
-    std::string choice(std::initializer_list<const char*> valid) const
-    {
-        const std::string v = str();
-        std::string l;
-        for (const auto* o : valid) {
-            if (v == o) return v;
-            l += (l.empty() ? "" : ", ") + std::string(o);
-        }
-        fail("'" + v + "' is not one of: " + l);
-    }
-    bool boolean() const
-    {
-        try {
-            return node.as<bool>();
-        } catch (const YAML::Exception&) {
-            fail("expected true or false");
-        }
-    }
-    std::vector<std::string> strings() const
-    {
-        if (!node.IsSequence()) fail("expected a list");
-        std::vector<std::string> o;
-        for (std::size_t i = 0; i < node.size(); ++i) o.push_back(item(i).str());
-        return o;
-    }
-};
+// Strict YAML access: file:line: key.path in every message.
+using Y = io::YamlNode;
 
 // ---- the study ---------------------------------------------------------------
 struct Response {
@@ -211,38 +127,29 @@ Study parse_study(const fs::path& file)
     Study s;
     s.file = fs::absolute(file);
     s.dir = s.file.parent_path();
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(s.file.string());
-    } catch (const YAML::BadFile&) {
-        throw InputError(file.string() + ": cannot be read");
-    } catch (const YAML::Exception& e) {
-        throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
-    io::check_unique_keys(root, file.string());
-    const Y top{file.string(), root, ""};
+    const Y top = Y::load(file);
     top.keys({"name", "output", "target", "factors", "response", "stages"});
     s.name = top.has("name") ? top.child("name").str() : s.file.stem().string();
     s.out = s.dir / (top.has("output") ? top.child("output").str() : s.file.stem().string() + "_results");
     {
-        const Y t = top.req("target");
+        const Y t = top.required("target");
         t.keys({"value", "uncertainty", "unit"});
-        s.target = t.req("value").num();
+        s.target = t.required("value").num();
         if (s.target == 0) t.child("value").fail("the target must not be 0 (the error is relative to it)");
         if (t.has("uncertainty")) s.target_unc = t.child("uncertainty").num(0);
         if (t.has("unit")) s.target_unit = t.child("unit").str();
     }
-    const Y fl = top.req("factors");
-    if (!fl.node.IsSequence() || fl.size() == 0) fl.fail("expected a non-empty list of factors");
+    const Y fl = top.required("factors");
+    if (!fl.node().IsSequence() || fl.size() == 0) fl.fail("expected a non-empty list of factors");
     for (std::size_t i = 0; i < fl.size(); ++i) {
         const Y f = fl.item(i);
         f.keys({"name", "key", "keys", "low", "high", "fixed", "coding", "unit"});
         StudyFactor sf;
-        sf.f.name = f.req("name").str();
+        sf.f.name = f.required("name").str();
         for (const auto& o : s.factors)
             if (o.f.name == sf.f.name) f.child("name").fail("duplicate factor name '" + sf.f.name + "'");
-        sf.f.low = f.req("low").num();
-        sf.f.high = f.req("high").num();
+        sf.f.low = f.required("low").num();
+        sf.f.high = f.required("high").num();
         if (f.has("coding")) sf.f.coding = f.child("coding").choice({"linear", "log"}) == "log" ? Coding::log : Coding::linear;
         if (f.has("unit")) sf.f.unit = f.child("unit").str();
         if (f.has("key")) sf.keys.push_back(f.child("key").str());
@@ -276,7 +183,7 @@ Study parse_study(const fs::path& file)
         if (r.has("command")) {
             R.command = r.child("command").strings();
             if (R.command.empty()) r.child("command").fail("the command is empty");
-            R.observable = r.req("observable").str();
+            R.observable = r.required("observable").str();
             // A program given with a relative path is relative to the study file.
             if (R.command[0].find('/') != std::string::npos && fs::path(R.command[0]).is_relative())
                 R.command[0] = (s.dir / R.command[0]).lexically_normal().string();
@@ -287,8 +194,8 @@ Study parse_study(const fs::path& file)
         }
         if (r.has("set")) {
             const Y st = r.child("set");
-            if (!st.node.IsMap()) st.fail("expected a mapping PATH: VALUE");
-            for (const auto& kv : st.node) R.set.emplace_back(kv.first.as<std::string>(), st.child(kv.first.as<std::string>()).num());
+            if (!st.node().IsMap()) st.fail("expected a mapping PATH: VALUE");
+            for (const auto& kv : st.node()) R.set.emplace_back(kv.first.as<std::string>(), st.child(kv.first.as<std::string>()).num());
         }
         if (r.has("input_file")) R.input_file = r.child("input_file").str();
         if (r.has("parallel")) R.parallel = r.child("parallel").integer(1, 1024);
@@ -297,7 +204,7 @@ Study parse_study(const fs::path& file)
         R.cache = s.out / (r.has("cache") ? r.child("cache").str() : "cache");
         if (r.has("depends")) {
             const Y dy = r.child("depends");
-            if (!dy.node.IsSequence()) dy.fail("expected a list of files");
+            if (!dy.node().IsSequence()) dy.fail("expected a list of files");
             for (std::size_t i = 0; i < dy.size(); ++i) {
                 const fs::path d = (s.dir / dy.item(i).str()).lexically_normal();
                 if (!fs::is_regular_file(d)) dy.item(i).fail("'" + d.string() + "' is not a readable file");
@@ -310,12 +217,12 @@ Study parse_study(const fs::path& file)
                 if (f.keys.empty() && !R.base_text.empty())
                     r.fail("factor '" + f.f.name + "' has no model key, so runs cannot set it (give key: PATH)");
     }
-    const Y st = top.req("stages");
-    if (!st.node.IsSequence() || st.size() == 0) st.fail("expected a non-empty list of stages");
+    const Y st = top.required("stages");
+    if (!st.node().IsSequence() || st.size() == 0) st.fail("expected a non-empty list of stages");
     std::set<std::string> names;
     for (std::size_t i = 0; i < st.size(); ++i) {
         const Y g = st.item(i);
-        Stage sg{g.req("name").str(), g.req("type").choice({"pb", "factorial", "steepest", "bbd", "ccd", "optimise", "verify"}), g};
+        Stage sg{g.required("name").str(), g.required("type").choice({"pb", "factorial", "steepest", "bbd", "ccd", "optimise", "verify"}), g};
         if (!names.insert(sg.name).second) g.child("name").fail("duplicate stage name '" + sg.name + "'");
         static const std::map<std::string, std::vector<const char*>> valid = {
             {"pb", {"name", "type", "factors", "runs", "table", "units", "response_column", "corrections", "allow_design_errors"}},
@@ -327,12 +234,12 @@ Study parse_study(const fs::path& file)
             {"verify", {"name", "type", "from"}}};
         const auto& v = valid.at(sg.type);
         std::set<std::string> ok(v.begin(), v.end());
-        for (const auto& kv : g.node) {
+        for (const auto& kv : g.node()) {
             const std::string k = kv.first.as<std::string>();
             if (!ok.count(k)) {
                 std::string l;
                 for (const auto* o : v) l += (l.empty() ? "" : ", ") + std::string(o);
-                Y{g.file, kv.first, g.path + "." + k}.fail("unknown key '" + k + "' for a " + sg.type + " stage; valid keys: " + l);
+                Y{g.file(), kv.first, g.path() + "." + k}.fail("unknown key '" + k + "' for a " + sg.type + " stage; valid keys: " + l);
             }
         }
         s.stages.push_back(sg);
@@ -569,14 +476,14 @@ private:
         for (auto i : S.fidx) S.box.push_back(s_.factors[i].f);
         if (st.y.has("box")) {
             const Y b = st.y.child("box");
-            if (!b.node.IsMap()) b.fail("expected {FACTOR: [low, high]}");
-            for (const auto& kv : b.node) {
+            if (!b.node().IsMap()) b.fail("expected {FACTOR: [low, high]}");
+            for (const auto& kv : b.node()) {
                 const std::string n = kv.first.as<std::string>();
                 const Y e = b.child(n);
                 const std::size_t fi = s_.factor_index(b, n);
                 auto it = std::find(S.fidx.begin(), S.fidx.end(), fi);
                 if (it == S.fidx.end()) e.fail("factor '" + n + "' is not varied by this stage");
-                if (!e.node.IsSequence() || e.size() != 2) e.fail("expected [low, high]");
+                if (!e.node().IsSequence() || e.size() != 2) e.fail("expected [low, high]");
                 Factor& f = S.box[it - S.fidx.begin()];
                 f.low = e.item(0).num();
                 f.high = e.item(1).num();
@@ -676,20 +583,20 @@ private:
                         (actual ? "actual" : "coded") + " units, response column " + rc + "); nothing was simulated.");
         if (st.y.has("corrections")) {
             const Y cy = st.y.child("corrections");
-            if (!cy.node.IsSequence()) cy.fail("expected a list of {run, coded}");
+            if (!cy.node().IsSequence()) cy.fail("expected a list of {run, coded}");
             md_ << "Corrections applied before the analysis:\n\n";
             std::vector<std::vector<io::HtmlCell>> rows;
             for (std::size_t i = 0; i < cy.size(); ++i) {
                 const Y c = cy.item(i);
                 c.keys({"run", "coded", "response", "note"});
-                const int run = c.req("run").integer(-1000000, 1000000);
+                const int run = c.required("run").integer(-1000000, 1000000);
                 const auto it = std::find(S.labels.begin(), S.labels.end(), run);
                 if (it == S.labels.end()) c.child("run").fail("no run " + std::to_string(run) + " in the table");
                 const std::size_t r = it - S.labels.begin();
                 const std::string before = format_point(S.coded[r]);
                 if (c.has("coded")) {
                     const Y cc = c.child("coded");
-                    if (!cc.node.IsSequence() || cc.size() != S.box.size())
+                    if (!cc.node().IsSequence() || cc.size() != S.box.size())
                         cc.fail("expected " + std::to_string(S.box.size()) + " coded values (" + join(names(S)) + ")");
                     for (std::size_t k = 0; k < S.box.size(); ++k) S.coded[r][k] = cc.item(k).num(-10, 10);
                 }
@@ -1269,7 +1176,7 @@ private:
     // ---- optimise / verify ---------------------------------------------------------------
     void optimise(const Stage& st, State& S, const fs::path& dir)
     {
-        const State& P = from(st.y.req("from"), {"bbd", "ccd"});
+        const State& P = from(st.y.required("from"), {"bbd", "ccd"});
         S.fidx = P.fidx;
         S.box = P.box;
         S.fit = P.fit;
@@ -1322,7 +1229,7 @@ private:
 
     void verify(const Stage& st, State& S, const fs::path& dir)
     {
-        const State& P = from(st.y.req("from"), {"optimise"});
+        const State& P = from(st.y.required("from"), {"optimise"});
         S.fidx = P.fidx;
         S.box = P.box;
         std::vector<fs::path> dirs;

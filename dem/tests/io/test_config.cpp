@@ -1,5 +1,6 @@
 // Bad input in a case file gets an error naming the file, line and key.
 #include "dem/io/config.hpp"
+#include "dem/io/yaml_node.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -172,4 +173,20 @@ TEST_CASE("Bad particle files give errors with file, line and column", "[io][con
     Simulation s;
     CHECK_THROWS_WITH(io::load_case(write(with_file), s),
                       Catch::Contains(":8: particles.file: ") && Catch::Contains("clamdem_cfg_particles.csv: cannot open for reading"));
+}
+
+TEST_CASE("YamlNode: typed reads name the file, line and key path", "[io][config]")
+{
+    const auto y = io::YamlNode::parse("a: [x, 'y z', 3]\nb: {c: 2.5}\nn: 4\nm: text\n", "in.yaml");
+    CHECK(y.child("a").strings() == std::vector<std::string>{"x", "y z", "3"});
+    CHECK(y.child("n").integer(0, 10) == 4);
+    CHECK(y.child("b").child("c").num(0, 3) == 2.5);
+    CHECK(y.child("m").choice({"text", "other"}) == "text");
+    CHECK_THROWS_WITH(y.child("a").str(), Catch::Contains("in.yaml:1: a: expected a text value"));
+    CHECK_THROWS_WITH(y.child("b").strings(), Catch::Contains("in.yaml:2: b: expected a list"));
+    CHECK_THROWS_WITH(y.child("b").child("c").integer(0, 10), Catch::Contains("in.yaml:2: b.c: expected a whole number"));
+    CHECK_THROWS_WITH(y.child("b").child("c").num(0, 1), Catch::Contains("b.c: value 2.5 is outside the accepted range [0, 1]"));
+    CHECK_THROWS_WITH(y.child("m").choice({"x", "w"}), Catch::Contains("in.yaml:4: m: 'text' is not accepted; valid: x, w"));
+    CHECK_THROWS_WITH(y.required("q"), Catch::Contains("in.yaml:1: (top): missing required key 'q'"));
+    CHECK_THROWS_WITH(y.keys({"a", "b", "n"}), Catch::Contains("in.yaml:4: m: unknown key 'm'; valid keys: a, b, n"));
 }

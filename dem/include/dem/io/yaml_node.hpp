@@ -56,7 +56,10 @@ public:
     double num(double lo = -std::numeric_limits<double>::infinity(),
                double hi = std::numeric_limits<double>::infinity(), bool lo_open = false) const;
     long integer(long lo, long hi) const;
+    /// A scalar as text (a list or a map is an error).
     std::string str() const;
+    /// A list of scalars as text.
+    std::vector<std::string> strings() const;
     /// One of `valid`, or an error listing them.
     std::string choice(std::initializer_list<const char*> valid) const;
     bool boolean() const;
