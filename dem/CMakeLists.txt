@@ -22,8 +22,17 @@ set(CLAMDEM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow
 
 # --- the library: every .cpp under src/ ------------------------------------
 file(GLOB_RECURSE CLAMDEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(clamdem SHARED ${CLAMDEM_SOURCES})
-target_include_directories(clamdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The ABI stamp of the public headers (dem/core/abi.hpp): regenerated when a
+# header changes, rewritten only when the stamp does.
+file(GLOB_RECURSE CLAMDEM_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/include/*.h)
+set(CLAMDEM_ABI_STAMP_HEADER ${CMAKE_BINARY_DIR}/include/dem/core/abi_stamp.hpp)
+add_custom_command(OUTPUT ${CLAMDEM_ABI_STAMP_HEADER}
+    COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include -DOUT=${CLAMDEM_ABI_STAMP_HEADER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/abi_stamp.cmake
+    DEPENDS ${CLAMDEM_HEADERS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/abi_stamp.cmake
+    COMMENT "ABI stamp of dem/include")
+add_library(clamdem SHARED ${CLAMDEM_SOURCES} ${CLAMDEM_ABI_STAMP_HEADER})
+target_include_directories(clamdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clamdem PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
 target_compile_options(clamdem PRIVATE ${CLAMDEM_WARNINGS})
 # Bit-reproducible physics: no fused multiply-add contraction differences
@@ -116,6 +125,9 @@ if(CLAMDEM_TESTS)
         set_tests_properties(dem.hiddenEffects.${c} PROPERTIES FIXTURES_REQUIRED hidden_effects TIMEOUT 1200 COST 500)
     endforeach()
     set_tests_properties(dem.hiddenEffects.orientation_scatter PROPERTIES COST 900 TIMEOUT 2400)
+    # The ABI stamp's script (dem/core/abi.hpp).
+    add_test(NAME dem.abiStamp COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_abi_stamp.sh ${CMAKE_COMMAND}
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/cmake/abi_stamp.cmake)
     # The force kernels' and the rolling law's marked loops vectorise with the
     # flags they are built with (GCC's own report; see CLAMDEM_KERNEL_OPTIONS
     # and CLAMDEM_SELECT_OPTIONS above: the same variables as the library's). An optimised build only: at -O0 nothing

@@ -3,6 +3,9 @@
 
 #include "surface_load_map.hpp"
 
+#include "dem/core/abi.hpp"
+#include "dem/core/abi_stamp.hpp"
+
 #include "dem/io/breaks.hpp"
 #include "dem/io/config.hpp"
 #include "dem/io/csv.hpp"
@@ -78,7 +81,10 @@ std::map<dem::Id, int> read_surface_flags(const fs::path& model_dir)
 
 }  // namespace
 
-DemBridge::DemBridge(const DemBridgeSettings& settings) : impl_(new Impl)
+// libclamdem is checked against the headers this file was compiled with
+// before anything of it is constructed (a stale libdemCoupling would
+// otherwise misread its layout).
+DemBridge::DemBridge(const DemBridgeSettings& settings) : impl_((dem::check_abi(CLAMDEM_ABI_STAMP, "libdemCoupling"), new Impl))
 {
     Impl& m = *impl_;
     m.settings = settings;
