@@ -21,6 +21,29 @@ target_compile_options(test_surface_load_map PRIVATE -Wall -Wextra)
 add_test(NAME coupling.surfaceLoadMap COMMAND test_surface_load_map)
 set_tests_properties(coupling.surfaceLoadMap PROPERTIES TIMEOUT 60)
 
+# The DEM bridge's per-fluid-step calls make no heap allocation after the
+# first step. It links the libclamdem that Allwmake built (build/dem).
+set(CLAMDEM_BUILD_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../build/dem CACHE PATH "build folder of dem/ (libclamdem)")
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+set(CLAMFOAM_BRIDGE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../src/demCoupling/bridge)
+add_executable(test_bridge_allocation
+    coupling/test_bridge_allocation.cpp
+    ${CLAMFOAM_BRIDGE_DIR}/dem_bridge.cpp
+    ${CLAMFOAM_BRIDGE_DIR}/surface_load_map.cpp)
+target_include_directories(test_bridge_allocation PRIVATE
+    ${CLAMFOAM_BRIDGE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/../dem/include
+    ${CLAMDEM_BUILD_DIR}/include)
+set_target_properties(test_bridge_allocation PROPERTIES
+    CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_bridge_allocation PRIVATE -Wall -Wextra -ffp-contract=off)
+target_link_libraries(test_bridge_allocation PRIVATE
+    ${CLAMDEM_BUILD_DIR}/lib/libclamdem.so Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
+add_test(NAME coupling.bridgeAllocation COMMAND test_bridge_allocation)
+set_tests_properties(coupling.bridgeAllocation PROPERTIES TIMEOUT 120)
+
 add_test(NAME openfoam.channelRKE
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/run_channel.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

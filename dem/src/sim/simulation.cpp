@@ -239,16 +239,20 @@ TimeStepReport Simulation::time_step_report() const
     TimeStepReport r;
     r.rayleigh.value = r.bond_translational.value = r.bond_rotational.value = inf;
     const std::size_t n = particles.size();
+    // The limiting particles are found first and described once.
+    std::size_t ray = n, trans = n, rot = n;
     for (std::size_t i = 0; i < n; ++i) {
         const Material& m = materials[particles.material[i]];
         const double rad = particles.radius[i];
         const double dt = pi * rad * std::sqrt(m.density / m.shear_modulus) / (0.1631 * m.poisson_ratio + 0.8766);
         if (dt < r.rayleigh.value) {
             r.rayleigh.value = dt;
-            r.rayleigh.set_by = "material '" + m.name + "' (particle " + std::to_string(particles.id[i]) + ", r = "
-                                + fmt(rad) + " m)";
+            ray = i;
         }
     }
+    if (ray < n)
+        r.rayleigh.set_by = "material '" + materials[particles.material[ray]].name + "' (particle "
+                            + std::to_string(particles.id[ray]) + ", r = " + fmt(particles.radius[ray]) + " m)";
     std::vector<double> kt(n, 0.0), kr(n, 0.0);
     std::vector<int> stiffest(n, -1);
     std::vector<double> kmax(n, 0.0);
@@ -277,18 +281,21 @@ TimeStepReport Simulation::time_step_report() const
         if (kt[i] <= 0.0) continue;
         const double dtt = 2.0 * std::sqrt(particles.mass[i] / kt[i]);
         const double dtr = 2.0 * std::sqrt(particles.inertia[i] / kr[i]);
-        const std::string by = "bond type '" + bond_types[stiffest[i]].name + "' at particle "
-                               + std::to_string(particles.id[i]) + " (material '"
-                               + materials[particles.material[i]].name + "')";
         if (dtt < r.bond_translational.value) {
             r.bond_translational.value = dtt;
-            r.bond_translational.set_by = by;
+            trans = i;
         }
         if (dtr < r.bond_rotational.value) {
             r.bond_rotational.value = dtr;
-            r.bond_rotational.set_by = by;
+            rot = i;
         }
     }
+    const auto bonded_at = [&](std::size_t i) {
+        return "bond type '" + bond_types[stiffest[i]].name + "' at particle " + std::to_string(particles.id[i])
+               + " (material '" + materials[particles.material[i]].name + "')";
+    };
+    if (trans < n) r.bond_translational.set_by = bonded_at(trans);
+    if (rot < n) r.bond_rotational.set_by = bonded_at(rot);
     r.safety_factor = settings.safety_factor;
     double m = r.rayleigh.value;
     r.limiting = "Rayleigh time step";

@@ -41,6 +41,11 @@ struct DemBridge::Impl {
     Vec3 centre = Vec3::Zero();
     double mass = 0;
     double case_dt = 0;
+    // The step and bond count of the last time-step check. Broken bonds only
+    // lengthen the allowed step (their stiffness leaves the sums), so a step
+    // once allowed stays allowed until the step changes or bonds form.
+    double checked_dt = 0;
+    std::size_t checked_bonds = 0;
     double min_radius = 0;
     // Nearest-particle grid and the positions it was built from.
     NearestPointLocator locator;
@@ -48,12 +53,18 @@ struct DemBridge::Impl {
     std::unique_ptr<dem::io::PvdSeries> pvd_particles, pvd_bonds;
     std::string output_dir;
 
-    std::vector<double> surface_x() const
+    // Scratch of the per-fluid-step calls (assign, accumulate, apply), sized
+    // once: no allocation in the coupling loop.
+    mutable std::vector<double> xs;  // surface positions, 3 per particle
+    std::vector<double> F, T;        // mapped particle loads
+
+    /// The surface particles' positions, into `xs`.
+    const std::vector<double>& surface_x() const
     {
-        std::vector<double> x(3 * surface.size());
+        xs.resize(3 * surface.size());
         for (std::size_t s = 0; s < surface.size(); ++s)
-            for (int k = 0; k < 3; ++k) x[3 * s + k] = sim.particles.x[surface[s]][k];
-        return x;
+            for (int k = 0; k < 3; ++k) xs[3 * s + k] = sim.particles.x[surface[s]][k];
+        return xs;
     }
 };
 
@@ -218,12 +229,12 @@ void DemBridge::set_moment_correction(const std::string& name)
     }
 }
 
-std::vector<double> DemBridge::surface_positions() const { return impl_->surface_x(); }
+std::vector<double> DemBridge::surface_positions() const { return impl_->surface_x(); }  // a copy
 
 void DemBridge::assign(const double* points, std::size_t n, std::vector<std::size_t>& nearest)
 {
     Impl& m = *impl_;
-    const std::vector<double> x = m.surface_x();
+    const std::vector<double>& x = m.surface_x();
     bool rebuild = m.located_x.size() != x.size();
     const double tol2 = std::pow(0.25 * m.min_radius, 2);
     for (std::size_t s = 0; !rebuild && s < m.surface.size(); ++s) {
@@ -244,7 +255,7 @@ void DemBridge::assign(const double* points, std::size_t n, std::vector<std::siz
 void DemBridge::accumulate(const double* face_centres, const double* face_forces, std::size_t n_faces,
                            const std::size_t* nearest, double* force_acc, double* couple_acc, double* scales) const
 {
-    const std::vector<double> x = impl_->surface_x();
+    const std::vector<double>& x = impl_->surface_x();
     const double c[3] = {impl_->centre[0], impl_->centre[1], impl_->centre[2]};
     accumulate_face_loads(face_centres, face_forces, n_faces, nearest, x.data(), c, force_acc, couple_acc, scales);
 }
@@ -254,9 +265,12 @@ AppliedLoad DemBridge::apply(const double* force_acc, const double* couple_acc, 
 {
     Impl& m = *impl_;
     const std::size_t ns = m.surface.size();
-    const std::vector<double> x = m.surface_x();
+    const std::vector<double>& x = m.surface_x();
     const double c[3] = {m.centre[0], m.centre[1], m.centre[2]};
-    std::vector<double> F(3 * ns), T(3 * ns);
+    std::vector<double>& F = m.F;
+    std::vector<double>& T = m.T;
+    F.resize(3 * ns);
+    T.resize(3 * ns);
     const MappingDefect d = finish_surface_loads(m.correction, ns, x.data(), c, force_acc, couple_acc,
                                                  target_force, target_moment, scales, F.data(), T.data());
     AppliedLoad out;
@@ -314,10 +328,14 @@ void DemBridge::advance(long n, double dt)
 {
     Impl& m = *impl_;
     if (n <= 0) return;
-    const double allowed = allowed_time_step();
-    if (dt > allowed * (1 + 1e-12) && !m.sim.settings.allow_unsafe_time_step)
-        throw std::runtime_error("DEM step " + fmt(dt) + " s exceeds the allowed " + fmt(allowed) + " s (set by "
-                                 + time_step_limit() + ")");
+    if (dt != m.checked_dt || m.sim.bonds.size() != m.checked_bonds) {
+        const double allowed = allowed_time_step();
+        if (dt > allowed * (1 + 1e-12) && !m.sim.settings.allow_unsafe_time_step)
+            throw std::runtime_error("DEM step " + fmt(dt) + " s exceeds the allowed " + fmt(allowed) + " s (set by "
+                                     + time_step_limit() + ")");
+        m.checked_dt = dt;
+        m.checked_bonds = m.sim.bonds.size();
+    }
     if (dt != m.sim.settings.time_step) m.sim.settings.time_step_source.clear();  // no longer the case file's
     m.sim.settings.time_step = dt;
     m.sim.advance(n);  // n steps, as step() gives them
@@ -444,6 +462,7 @@ void DemBridge::read_checkpoint(const std::string& file)
         throw std::runtime_error(std::string("DEM restart: ") + e.what());
     }
     impl_->located_x.clear();
+    impl_->checked_dt = 0;  // the intact bonds may differ: check the step again
 }
 
 }  // namespace clamfoam

@@ -23,6 +23,9 @@
 /// YAML's own (no clam model, model_dir empty, holder "none" allowed): the
 /// bridge hands out their positions, velocities and radii and takes one
 /// force per particle.
+/// The calls of a fluid step (assign, accumulate, apply, advance,
+/// holder_reaction) make no heap allocation once the first has sized their
+/// scratch (tests/coupling/test_bridge_allocation.cpp).
 /// Errors are thrown as std::runtime_error with a message meant for the
 /// user; the OpenFOAM side turns them into FatalError.
 #include <cstddef>
@@ -119,7 +122,9 @@ public:
     /// call (unresolved coupling).
     void set_particle_forces(const double* force);
 
-    /// Advances n steps of dt (dt must not exceed allowed_time_step()).
+    /// Advances n steps of dt (dt must not exceed allowed_time_step(); it is
+    /// checked when dt or the number of bonds changes, since broken bonds
+    /// only lengthen the allowed step).
     void advance(long n, double dt);
 
     /// Force and moment (about the centre) that the holder exerts on the clam
