@@ -35,7 +35,8 @@ add_executable(test_bridge_allocation
 target_include_directories(test_bridge_allocation PRIVATE
     ${CLAMFOAM_BRIDGE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/../dem/include
-    ${CLAMDEM_BUILD_DIR}/include)
+    ${CLAMDEM_BUILD_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/../dem/tests)  # count_allocations.hpp
 set_target_properties(test_bridge_allocation PROPERTIES
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(test_bridge_allocation PRIVATE -Wall -Wextra -ffp-contract=off)

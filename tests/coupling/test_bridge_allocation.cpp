@@ -15,6 +15,7 @@
 // (relative 1e-12) every step; the centre of mass moves as the net load and
 // gravity say (relative 1e-6); a step above the allowed one, given later,
 // is still refused.
+#include "count_allocations.hpp"
 #include "dem_bridge.hpp"
 
 #include <algorithm>
@@ -29,38 +30,8 @@
 #include <unistd.h>
 #include <vector>
 
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-
-void* counted(std::size_t n)
-{
-    if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-
-void* counted_aligned(std::size_t n, std::align_val_t a)
-{
-    if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-    const std::size_t al = static_cast<std::size_t>(a);
-    if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-    throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return counted(n); }
-void* operator new[](std::size_t n) { return counted(n); }
-void* operator new(std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+using count_allocations::allocations;
+using count_allocations::counting;
 
 namespace fs = std::filesystem;
 
@@ -176,6 +147,13 @@ int main()
     counting = false;
     in_loop = allocations.load();
     check(in_loop == 0, "heap allocations in fluid steps 2 to 20: " + std::to_string(in_loop));
+    {   // the counter itself counts (else the check above could not fail)
+        counting = true;
+        std::vector<double>* probe = new std::vector<double>(8);
+        counting = false;
+        delete probe;
+        check(allocations.load() >= in_loop + 2, "the allocation counter counts a new vector (2 allocations)");
+    }
     char line[160];
     std::snprintf(line, sizeof line, "mapped force against the face total, worst relative defect %.3e (limit 1e-12)",
                   worst_defect);
