@@ -250,9 +250,9 @@ int cmd_build(int argc, char** argv)
                          "dem/include/dem/clam/builder.hpp).\n";
             return 0;
         } else if (file.empty()) file = argv[i];
-        else throw InputError(std::string("clamdem build: unexpected argument '") + argv[i] + "'");
+        else throw UsageError(std::string("clamdem build: unexpected argument '") + argv[i] + "'");
     }
-    if (file.empty()) throw InputError("clamdem build: give the clam YAML file (see --help)");
+    if (file.empty()) throw UsageError("clamdem build: give the clam YAML file (see --help)");
     std::filesystem::path dir;
     std::string resolved;
     const clam::BuildSettings s = read_settings(file, dir, resolved);

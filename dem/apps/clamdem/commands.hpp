@@ -6,9 +6,23 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace clamdem {
+/// Exit status of every command: 0 done; 1 a run failed (an error while
+/// computing, or failed runs of a batch or study); 2 a bad command line
+/// (unknown option, option without its value, value out of range: a
+/// UsageError); 3 bad input in a file (dem::InputError: file, line, key;
+/// the time-step guard's refusal too).
+enum ExitStatus { exit_done = 0, exit_failed = 1, exit_usage = 2, exit_input = 3 };
+
+/// A bad command line (main() exits with exit_usage).
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 int cmd_run(int argc, char** argv);    // run.cpp:   clamdem run case.yaml
 int cmd_bench(int argc, char** argv);  // bench.cpp: clamdem bench [options]
 int cmd_build(int argc, char** argv);  // build.cpp: clamdem build clam.yaml
@@ -30,7 +44,7 @@ void check_drop_file(const std::filesystem::path& file);
 void check_drop_case(const std::string& yaml, const std::string& name, const std::filesystem::path& base);
 
 /// The value of an option "--name X" that must be a number in [lo, hi];
-/// anything else throws dem::InputError naming the command, the option, the
+/// anything else throws UsageError naming the command, the option, the
 /// value and the range.
 inline double number_option(const char* command, const char* option, const char* value, double lo, double hi)
 {
@@ -42,7 +56,7 @@ inline double number_option(const char* command, const char* option, const char*
         std::ostringstream m;
         m << "clamdem " << command << ": " << option << " needs a number in [" << lo << ", " << hi << "], got '" << value
           << "'";
-        throw dem::InputError(m.str());
+        throw UsageError(m.str());
     }
     return v;
 }
@@ -54,7 +68,7 @@ inline long whole_option(const char* command, const char* option, const char* va
     errno = 0;
     const long n = std::strtol(value, &end, 10);
     if (end == value || *end || errno || n < lo || n > hi)
-        throw dem::InputError(std::string("clamdem ") + command + ": " + option + " needs a whole number in ["
+        throw UsageError(std::string("clamdem ") + command + ": " + option + " needs a whole number in ["
                               + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + value + "'");
     return n;
 }
@@ -66,12 +80,12 @@ inline int positive_int_option(const char* command, const char* option, const ch
     return static_cast<int>(whole_option(command, option, value, 1, 1024));
 }
 
-/// The value after option argv[i] (i is advanced), or an InputError saying
+/// The value after option argv[i] (i is advanced), or a UsageError saying
 /// that the option needs one.
 inline const char* option_value(const char* command, int argc, char** argv, int& i)
 {
     if (i + 1 >= argc)
-        throw dem::InputError(std::string("clamdem ") + command + ": " + argv[i] + " needs a value");
+        throw UsageError(std::string("clamdem ") + command + ": " + argv[i] + " needs a value");
     return argv[++i];
 }
 }  // namespace clamdem

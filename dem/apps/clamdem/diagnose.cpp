@@ -78,7 +78,7 @@ bool held_out(const study::Measurement& m, const std::vector<Holdout>& hs)
             char* end = nullptr;
             const double v = std::strtod(h.value.c_str(), &end);
             if (*end || end == h.value.c_str())
-                throw InputError("clamdem diagnose: --holdout " + h.name + "=" + h.value + ": '" + h.name
+                throw UsageError("clamdem diagnose: --holdout " + h.name + "=" + h.value + ": '" + h.name
                                  + "' is a numeric condition, and '" + h.value + "' is not a number");
             if (std::abs(m.conditions.at(h.name) - v) <= 1e-9 * std::max(1.0, std::abs(v))) return true;
         }
@@ -144,7 +144,7 @@ int cmd_diagnose(int argc, char** argv)
             const std::string h = option_value("diagnose", argc, argv, i);
             const auto eq = h.find('=');
             if (eq == std::string::npos || eq == 0 || eq + 1 == h.size())
-                throw InputError("clamdem diagnose: --holdout '" + h + "': expected NAME=VALUE");
+                throw UsageError("clamdem diagnose: --holdout '" + h + "': expected NAME=VALUE");
             holdouts.push_back({h.substr(0, eq), h.substr(eq + 1)});
         } else if (a == "--candidates") {
             only = split(option_value("diagnose", argc, argv, i));

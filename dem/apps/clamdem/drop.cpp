@@ -286,9 +286,9 @@ int cmd_drop(int argc, char** argv)
                          "Drop test of a clam model (keys: dem/apps/clamdem/drop.cpp).\n";
             return 0;
         } else if (file.empty() && argv[i][0] != '-') file = argv[i];
-        else throw InputError(std::string("clamdem drop: unexpected argument '") + argv[i] + "' (see --help)");
+        else throw UsageError(std::string("clamdem drop: unexpected argument '") + argv[i] + "' (see --help)");
     }
-    if (file.empty()) throw InputError("clamdem drop: give the drop YAML file (see --help)");
+    if (file.empty()) throw UsageError("clamdem drop: give the drop YAML file (see --help)");
     DropInput in = read_input(file);
     auto& s = in.s;
     if (!out_override.empty()) in.out_dir = out_override;

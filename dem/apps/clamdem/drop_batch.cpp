@@ -196,9 +196,9 @@ int cmd_drop_batch(int argc, char** argv)
         } else if (!std::strcmp(argv[i], "--parallel")) {
             parallel_override = positive_int_option("drop-batch", "--parallel", option_value("drop-batch", argc, argv, i));
         } else if (file.empty()) file = argv[i];
-        else throw InputError(std::string("clamdem drop-batch: unexpected argument '") + argv[i] + "'");
+        else throw UsageError(std::string("clamdem drop-batch: unexpected argument '") + argv[i] + "'");
     }
-    if (file.empty()) throw InputError("clamdem drop-batch: give the batch YAML file (see --help)");
+    if (file.empty()) throw UsageError("clamdem drop-batch: give the batch YAML file (see --help)");
     file = fs::absolute(file);
     const fs::path dir = file.parent_path();
 

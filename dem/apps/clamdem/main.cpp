@@ -6,6 +6,7 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <string>
 
 namespace {
 void usage(std::ostream& o)
@@ -20,7 +21,8 @@ void usage(std::ostream& o)
          "  calibrate STUDY.yaml  design of experiments and response-surface calibration\n"
          "  compare MODEL.yaml DATA.yaml   the model against measurements (report.html)\n"
          "  diagnose MODEL.yaml DATA.yaml  which missing physical effect explains the misfit\n"
-         "  synth SYNTH.yaml   synthetic measurements with a hidden effect, from the simulator\n";
+         "  synth SYNTH.yaml   synthetic measurements with a hidden effect, from the simulator\n"
+         "exit status: 0 done, 1 a run failed, 2 bad command line, 3 bad input file\n";
 }
 }  // namespace
 
@@ -28,7 +30,7 @@ int main(int argc, char** argv)
 {
     if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
         usage(argc < 2 ? std::cerr : std::cout);
-        return argc < 2 ? 2 : 0;
+        return argc < 2 ? clamdem::exit_usage : clamdem::exit_done;
     }
     try {
         if (!std::strcmp(argv[1], "run")) return clamdem::cmd_run(argc - 1, argv + 1);
@@ -40,14 +42,20 @@ int main(int argc, char** argv)
         if (!std::strcmp(argv[1], "compare")) return clamdem::cmd_compare(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "diagnose")) return clamdem::cmd_diagnose(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "synth")) return clamdem::cmd_synth(argc - 1, argv + 1);
+    } catch (const clamdem::UsageError& e) {
+        const std::string what = e.what();
+        std::cerr << what;
+        if (what.find("--help") == std::string::npos) std::cerr << " (see clamdem " << argv[1] << " --help)";
+        std::cerr << "\n";
+        return clamdem::exit_usage;
     } catch (const dem::InputError& e) {
         std::cerr << "clamdem: input error: " << e.what() << "\n";
-        return 3;
+        return clamdem::exit_input;
     } catch (const std::exception& e) {
         std::cerr << "clamdem: error: " << e.what() << "\n";
-        return 1;
+        return clamdem::exit_failed;
     }
     std::cerr << "clamdem: unknown command '" << argv[1] << "'\n";
     usage(std::cerr);
-    return 2;
+    return clamdem::exit_usage;
 }

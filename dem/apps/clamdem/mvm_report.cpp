@@ -29,7 +29,7 @@ std::pair<std::string, double> parse_effect_switch(const std::string& arg)
 {
     const auto eq = arg.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
-        throw InputError("--with-effect '" + arg + "': expected NAME=STRENGTH, e.g. air_drag=1.0");
+        throw UsageError("--with-effect '" + arg + "': expected NAME=STRENGTH, e.g. air_drag=1.0");
     const std::string name = arg.substr(0, eq);
     const effects::Effect& e = effects::find(name);
     double s = 0;
@@ -38,7 +38,7 @@ std::pair<std::string, double> parse_effect_switch(const std::string& arg)
         s = std::stod(arg.substr(eq + 1), &used);
         if (used != arg.size() - eq - 1) throw std::invalid_argument("x");
     } catch (const std::exception&) {
-        throw InputError("--with-effect '" + arg + "': the strength is not a number");
+        throw UsageError("--with-effect '" + arg + "': the strength is not a number");
     }
     effects::check_strength(e, s, "--with-effect");
     return {name, s};

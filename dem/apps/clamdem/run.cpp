@@ -9,6 +9,7 @@
 #include "dem/io/breaks.hpp"
 #include "dem/io/config.hpp"
 #include "dem/io/csv.hpp"
+#include "dem/io/errors.hpp"
 #include "dem/io/json.hpp"
 #include "dem/io/vtk.hpp"
 
@@ -102,7 +103,13 @@ int cmd_run(int argc, char** argv)
     sim.initialise();
     if (!restart.empty()) sim.read_checkpoint(restart);
     const auto dir = rs.output_dir;
-    std::filesystem::create_directories(dir / "vtk");
+    {
+        std::error_code ec;
+        std::filesystem::create_directories(dir / "vtk", ec);
+        if (ec)
+            throw io::IoError("cannot create the output folder " + (dir / "vtk").string() + " (" + ec.message() + "; from " +
+                          (output.empty() ? case_file.string() + ": output.directory" : std::string("--output")) + ")");
+    }
     io::write_file_atomic(dir / "resolved.yaml", rs.resolved_yaml);
     const TimeStepReport tr = sim.time_step_report();
     std::cout << "clamdem run: " << sim.particles.size() << " particles, " << sim.bonds.size() << " bonds, dt = "
