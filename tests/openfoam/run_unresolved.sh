@@ -21,7 +21,8 @@
 #    - the velocity has converged: it changed by less than 0.1 % over the
 #      last 50 ms;
 #    - input guards: a misspelt keyword (top level, unresolvedCoeffs) and a
-#      restart whose DEM checkpoints are gone are refused at start-up.
+#      restart whose DEM checkpoints are gone are refused at start-up; the
+#      tutorial's Allrun stops on a mesh that fails checkMesh.
 # 2. packedBed: water (nu = 1e-6 m2/s) at a superficial 0.01 m/s through a
 #    fixed simple-cubic bed of 1 mm spheres (void fraction 1 - pi/6),
 #    two-way, Gidaspow (Ergun branch), divided void fraction, serial and on
@@ -154,6 +155,16 @@ rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
 rm -rf "$g/dem"
 sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"
 refused "$g" "but there is no DEM checkpoint" "a restart whose DEM checkpoints are gone"
+# A mesh that blockMesh makes and checkMesh fails (checkMesh itself exits 0):
+# the tutorial's Allrun stops before the solver.
+rm -rf "$g" && cp -r "$cases/settlingSphere" "$g"
+sed -i 's|(0 0 40) (20 0 40) (20 20 40) (0 20 40)|(0 0 40) (20 0 40) (20 20 -30) (0 20 40)|' "$g/system/blockMeshDict"
+grep -q "(20 20 -30)" "$g/system/blockMeshDict" || fail "cannot distort the settlingSphere block"
+# (its log outside the case: the tutorial's Allclean removes log.*)
+(cd "$g" && ./Allrun) > "$run/log.guardAllrun" 2>&1 && fail "a mesh that fails checkMesh: the run was not stopped"
+grep -q "checkMesh: the mesh failed its checks" "$run/log.guardAllrun" && [ ! -f "$g/log.demPimpleFoam" ] \
+    || { tail -n 20 "$run/log.guardAllrun" >&2; fail "a mesh that fails checkMesh: no refusal before the solver"; }
+echo "run_unresolved: refused: a mesh that fails checkMesh ($(grep -c '\*\*\*' "$g/log.checkMesh") errors marked ***)"
 
 # ---------------------------------------------------------------- packed bed
 makeCase "$cases/packedBed" "$run/bedSerial"

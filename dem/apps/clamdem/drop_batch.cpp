@@ -466,7 +466,7 @@ int cmd_drop_batch(int argc, char** argv)
     for (std::size_t ih = 0; ih < heights.size(); ++ih) {
         const auto& r = rates.at(ih);
         const PaperRate* p = paper_rate(heights[ih]);
-        std::printf("  %9.0f %3lld %10lld  %5s  %5s\n", 100 * heights[ih], static_cast<long long>(r.at("n").as_double()),
+        std::printf("  %9.6g %3lld %10lld  %5s  %5s\n", 100 * heights[ih], static_cast<long long>(r.at("n").as_double()),
                     static_cast<long long>(r.at("fractured").as_double()),
                     r.at("n").as_double() > 0 ? g(r.at("rate").as_double(), 3).c_str() : "-",
                     p ? g(double(p->fractured) / p->n, 3).c_str() : "-");
