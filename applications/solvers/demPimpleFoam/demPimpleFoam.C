@@ -61,6 +61,9 @@ Description
     stress div(alpha R_eff) and the implicit drag exchange -Ksl (U - Us).
     That branch has no MRF and no mesh motion.
 
+    After each step it prints the share of the run done, the wall time so far
+    and an estimate of the time left (printProgress.H).
+
     With a fixed time step (\c adjustTimeStep \c no) the Courant number of
     each step is checked against \c maxCo of system/controlDict (default 1;
     checkCourantNo.H): above it the solver warns, above 5 maxCo it stops.
@@ -227,6 +230,7 @@ int main(int argc, char *argv[])
         coupling.write();
 
         runTime.printExecutionTime(Info);
+        #include "printProgress.H"
     }
 
     coupling.report();
