@@ -16,6 +16,7 @@
 #   - every step is the Allrun's number of DEM substeps (49 x 7.5e-8 s at
 #     5 MPa on the quick mesh; the log says so), and the DEM output is
 #     written at every write time (particles.pvd entries, checkpoints);
+#   - the Allrun's plots (clamLoads.svg, bonds.svg) hold their series;
 #   - serial vs 2 ranks: the total clam force of every step agrees within
 #     1e-6 relative (to the largest |F| of the run), the holder reaction
 #     within 1e-6, and the same bonds are broken (bonds.dat, breaks.csv);
@@ -81,6 +82,12 @@ for mode in serial parallel; do
     dtLog=$(awk -v t="$demDt" 'BEGIN { printf "%g", t }' | sed 's/e-0*\([0-9]\)/e-0\1/')
     nOk=$(grep -c "DEM $nSub x $dtLog s" "$d/log.demPimpleFoam")
     [ "$nOk" -eq "$nSteps" ] || fail "$mode: $nOk of $nSteps steps report $nSub DEM substeps of $dtLog s"
+    # The Allrun's plots: |F| and the pressure and viscous z loads; one line
+    # per bond type, and the breaking utilisation 1
+    nLoad=$(grep -o 'class="series"' "$d/${loads%.dat}.svg" 2>/dev/null | wc -l)
+    nBond=$(grep -o 'class="series"' "$d/${bonds%.dat}.svg" 2>/dev/null | wc -l)
+    [ "$nLoad" -eq 3 ] && [ "$nBond" -eq 3 ] && grep -q 'class="refline"' "$d/${bonds%.dat}.svg" \
+        || fail "$mode: the plots clamLoads.svg ($nLoad series) and bonds.svg ($nBond series), expected 3 each"
     nPvd=$(grep -c "<DataSet" "$d/dem/particles.pvd")
     nChk=$(ls "$d/dem/checkpoints" | wc -l)
     [ "$nPvd" -eq $(( nSteps + 1 )) ] && [ "$nChk" -eq $(( nSteps + 1 )) ] \

@@ -32,6 +32,7 @@ int cmd_calibrate(int argc, char** argv);  // calibrate.cpp: clamdem calibrate s
 int cmd_compare(int argc, char** argv);    // compare.cpp: clamdem compare model.yaml data.yaml
 int cmd_diagnose(int argc, char** argv);   // diagnose.cpp: clamdem diagnose model.yaml data.yaml
 int cmd_synth(int argc, char** argv);      // synth.cpp: clamdem synth synth.yaml (hidden-effect data)
+int cmd_plot(int argc, char** argv);       // plot.cpp: clamdem plot table --x C --y C (an SVG plot)
 
 /// Reads a drop file as `clamdem drop` does (keys, values, ranges; not the
 /// physics override, which the model's case checks) and throws

@@ -22,6 +22,7 @@ void usage(std::ostream& o)
          "  compare MODEL.yaml DATA.yaml   the model against measurements (report.html)\n"
          "  diagnose MODEL.yaml DATA.yaml  which missing physical effect explains the misfit\n"
          "  synth SYNTH.yaml   synthetic measurements with a hidden effect, from the simulator\n"
+         "  plot TABLE --x C --y C   an SVG plot of columns of a CSV or OpenFOAM .dat table\n"
          "exit status: 0 done, 1 a run failed, 2 bad command line, 3 bad input file\n";
 }
 }  // namespace
@@ -42,6 +43,7 @@ int main(int argc, char** argv)
         if (!std::strcmp(argv[1], "compare")) return clamdem::cmd_compare(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "diagnose")) return clamdem::cmd_diagnose(argc - 1, argv + 1);
         if (!std::strcmp(argv[1], "synth")) return clamdem::cmd_synth(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "plot")) return clamdem::cmd_plot(argc - 1, argv + 1);
     } catch (const clamdem::UsageError& e) {
         const std::string what = e.what();
         std::cerr << what;

@@ -1,0 +1,87 @@
+// clamdem plot: an SVG plot of columns of a CSV or OpenFOAM .dat table.
+#include "dem/io/svg_plot.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <sys/wait.h>
+
+#ifdef CLAMDEM_EXE
+namespace {
+namespace fs = std::filesystem;
+
+int plot(const fs::path& dir, const std::string& args)
+{
+    const std::string cmd = std::string("cd \"") + dir.string() + "\" && \"" + CLAMDEM_EXE + "\" plot " + args +
+                            " > log.txt 2>&1";
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::size_t count(const std::string& s, const std::string& what)
+{
+    std::size_t n = 0;
+    for (auto k = s.find(what); k != std::string::npos; k = s.find(what, k + 1)) ++n;
+    return n;
+}
+}  // namespace
+
+TEST_CASE("clamdem plot: columns of an OpenFOAM .dat table and of a CSV file, as SVG", "[io][cli][plot]")
+{
+    const fs::path dir = fs::temp_directory_path() / "clamdem_test_plot";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // An OpenFOAM postProcessing file: comments, the last one names the columns.
+    std::ofstream(dir / "loads.dat") << "# Fluid load [N]\n# Time\tFx\tFy\tFz\n"
+                                        "0.001\t3\t4\t0\n0.002\t0\t0\t-2\n0.003\tnan\t1\t1\n";
+    REQUIRE(plot(dir, "loads.dat --x Time --xscale 1e3 --y '|Fx,Fy,Fz|' --label '|F|' --y Fz --hline 4=limit") == 0);
+    const std::string svg = slurp(dir / "loads.svg");  // default name: the table's, .svg
+    CHECK(count(svg, "class=\"series\"") == 2);
+    CHECK(count(svg, "class=\"refline\"") == 1);
+    CHECK(count(svg, "class=\"legend-entry\"") == 3);
+    CHECK_THAT(svg, Catch::Contains(">|F|<") && Catch::Contains(">Fz<") && Catch::Contains(">limit<"));
+    // The same figure built here: |F| = 5, 2, nan (a gap) at t = 1, 2, 3 ms.
+    dem::plot::Figure f;
+    f.title = "loads.dat";
+    f.x_axis.label = "Time";
+    dem::plot::Series a, b;
+    a.label = "|F|";
+    a.x = b.x = {1, 2, 3};
+    a.y = {5, 2, std::nan("")};
+    b.label = "Fz";
+    b.y = {0, -2, 1};
+    f.series = {a, b};
+    f.ref_lines.push_back(dem::plot::RefLine::horizontal(4, "limit"));
+    CHECK(svg == dem::plot::render_svg(f));
+
+    // A CSV table, markers, an explicit output name.
+    std::ofstream(dir / "sweep.csv") << "P_MPa,peak_F_N\n5,1.5\n10,3.1\n20,6.4\n";
+    REQUIRE(plot(dir, "sweep.csv --x P_MPa --y peak_F_N --markers --output peak.svg") == 0);
+    CHECK(count(slurp(dir / "peak.svg"), "class=\"marker\"") == 3);
+
+    // Errors: the file and line, or the valid columns (exit 3); a bad command line (exit 2).
+    CHECK(plot(dir, "loads.dat --x Time --y Fw") == 3);
+    CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("loads.dat: no column 'Fw'; columns: Time, Fx, Fy, Fz"));
+    std::ofstream(dir / "torn.dat") << "# t a\n1 2\n3\n";
+    CHECK(plot(dir, "torn.dat --x t --y a") == 3);
+    CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("torn.dat:3: 1 values, but the header names 2 columns"));
+    std::ofstream(dir / "text.csv") << "t,a\n1,x\n";
+    CHECK(plot(dir, "text.csv --x t --y a") == 3);
+    CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("text.csv:2: column 'a': 'x' is not a number"));
+    CHECK(plot(dir, "loads.dat --x Time") == 2);
+    CHECK(plot(dir, "loads.dat --label L --y Fx --x Time") == 2);
+    CHECK(plot(dir, "loads.dat --x Time --y Fx --xscale abc") == 2);
+    fs::remove_all(dir);
+}
+#endif
