@@ -7,8 +7,9 @@
 #          one-layer shell is not closed, and the build warns), files written;
 #   drop:  impulse = momentum change + gravity impulse (1e-3), impulse =
 #          m v0 (1 + e_eff) (2 %), v0 = sqrt(2 g h), a measured peak below
-#          the raw peak, result files written; a too-large time step is
-#          refused with the file, line and key.
+#          the raw peak, result files written, .pvd times strictly
+#          increasing (also when the last step is a frame); a too-large time
+#          step is refused with the file, line and key.
 cd "${0%/*}" || exit 1
 repo=$(cd ../.. && pwd -P)
 # shellcheck source=../../etc/bashrc
@@ -45,6 +46,21 @@ check v0 "$v" "$(awk 'BEGIN{print -sqrt(2*9.81*1.30)}')" 1e-6
 below measured_over_raw "$(awk -v a="$(num "$d" measured_N)" -v b="$(num "$d" raw_N)" 'BEGIN{print a/b}')" 1
 for f in force.csv measured.csv gauge.csv breaks.csv force.svg measured.svg particles.pvd bonds.pvd case.yaml drop.yaml; do
     [ -s "$run/quick/$f" ] && echo "ok   drop file $f" || { echo "FAIL missing drop file $f"; fail=1; }
+done
+# The .pvd series: strictly increasing times; also when the last step falls
+# on the VTK interval (2000 steps of 5e-8 s, a frame every 1000: the last
+# frame was written twice).
+pvd_times_increase() {  # pvd_times_increase <file>
+    awk -F'timestep="' 'NF > 1 { split($2, a, "\""); t = a[1] + 0; n++
+        if (n > 1 && t <= last) bad = 1; last = t }
+        END { exit !(n > 1 && !bad) }' "$1"
+}
+{ grep -v '^max_time\|^output' "$run/drop.yaml"; echo "max_time: 1.0e-4"; echo "time: {step: 5.0e-8}"
+  echo "output: {directory: ends_on_frame, vtk_interval: 5.0e-5}"; } > "$run/drop_frames.yaml"
+clamdem drop "$run/drop_frames.yaml" > "$run/log.drop_frames" 2>&1 || { cat "$run/log.drop_frames"; echo "FAIL clamdem drop (frames)"; fail=1; }
+for f in "$run/quick/particles.pvd" "$run/quick/bonds.pvd" "$run/ends_on_frame/particles.pvd"; do
+    pvd_times_increase "$f" && echo "ok   ${f#$run/}: times strictly increase ($(grep -c '<DataSet' "$f") frames)" \
+        || { echo "FAIL ${f#$run/}: times do not strictly increase"; grep '<DataSet' "$f"; fail=1; }
 done
 # A time step above the guard's limit is refused, naming drop.yaml's line
 # and key; with time.allow_unsafe it runs and warns.

@@ -339,12 +339,19 @@ int cmd_drop(int argc, char** argv)
     io::PvdSeries pvd_p(dir / "particles.pvd"), pvd_b(dir / "bonds.pvd");
     int frame = 0;
     const long every_vtk = in.vtk_interval > 0 ? std::max(1L, std::lround(in.vtk_interval / dt)) : 0;
-    if (every_vtk) write_vtk(sim, dir, frame++, pvd_p, pvd_b);
+    long written_at = -1;  // step of the last frame (the final one is written once)
+    if (every_vtk) {
+        write_vtk(sim, dir, frame++, pvd_p, pvd_b);
+        written_at = sim.step_index();
+    }
     const long total = static_cast<long>(std::ceil(s.max_time / dt));
     auto last = std::chrono::steady_clock::now();
     const auto loop0 = last;
     const experiments::DropResult r = experiments::run_drop(sim, s, [&](const Simulation& sm) {
-        if (every_vtk && sm.step_index() % every_vtk == 0) write_vtk(sm, dir, frame++, pvd_p, pvd_b);
+        if (every_vtk && sm.step_index() % every_vtk == 0) {
+            write_vtk(sm, dir, frame++, pvd_p, pvd_b);
+            written_at = sm.step_index();
+        }
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last).count() > 2.0) {
             last = now;
@@ -355,7 +362,7 @@ int cmd_drop(int argc, char** argv)
             std::fflush(stdout);
         }
     });
-    if (every_vtk) write_vtk(sim, dir, frame++, pvd_p, pvd_b);
+    if (every_vtk && written_at != sim.step_index()) write_vtk(sim, dir, frame++, pvd_p, pvd_b);
     io::write_breaks(sim, dir / "breaks.csv");
     write_series(dir, r);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
