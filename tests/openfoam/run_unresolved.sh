@@ -155,6 +155,32 @@ rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
 rm -rf "$g/dem"
 sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"
 refused "$g" "but there is no DEM checkpoint" "a restart whose DEM checkpoints are gone"
+# The DEM's ParaView series are on the fluid's time axis: every particles.pvd
+# and bonds.pvd timestep is the time of its file's name (the fluid's time
+# directory), also when the DEM restarts from its initial state at t > 0
+# (demStart initial: the DEM's own clock then reads 0.1 s less).
+pvdOnFluidTime() {  # pvdOnFluidTime <pvd>: exits non-zero on a mismatch
+    awk '/<DataSet/ { n++
+            t = $0; sub(/.*timestep="/, "", t); sub(/".*/, "", t)
+            f = $0; sub(/.*_/, "", f); sub(/\.vtp".*/, "", f)
+            d = t - f; if (d < 0) d = -d
+            if (d > 1e-12 * (f < 0 ? -f : f) + 1e-15) { printf "timestep %s for the file of time %s\n", t, f; bad = 1 } }
+        END { exit !(n > 0 && !bad) }' "$1"
+}
+for f in "$run/settling_Gidaspow/dem/particles.pvd" "$run/settling_Gidaspow/dem/bonds.pvd"; do
+    pvdOnFluidTime "$f" || fail "$f: timesteps off the fluid's times"
+done
+rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
+rm -rf "$g/dem" "$g/0.2"
+sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"
+sed -i 's/^\( *active .*\)$/\1\ndemStart        initial;/' "$g/constant/demCouplingProperties"
+grep -q "^demStart  *initial;" "$g/constant/demCouplingProperties" || fail "cannot set demStart initial"
+runIn "$g" log.demPimpleFoam demPimpleFoam
+for f in "$g/dem/particles.pvd" "$g/dem/bonds.pvd"; do
+    pvdOnFluidTime "$f" || fail "$f (demStart initial at 0.1 s): timesteps off the fluid's times"
+done
+echo "run_unresolved: DEM series on the fluid's times (also after demStart initial at 0.1 s:" \
+    "$(grep -c '<DataSet' "$g/dem/particles.pvd") frames from 0.1 s)"
 # A mesh that blockMesh makes and checkMesh fails (checkMesh itself exits 0):
 # the tutorial's Allrun stops before the solver.
 rm -rf "$g" && cp -r "$cases/settlingSphere" "$g"

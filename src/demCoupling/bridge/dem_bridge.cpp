@@ -405,7 +405,7 @@ std::vector<BondUtilisation> DemBridge::bond_utilisation() const
 
 std::size_t DemBridge::broken_bonds() const { return impl_->sim.break_events().size(); }
 
-void DemBridge::open_output(const std::string& dir_name, bool resume)
+void DemBridge::open_output(const std::string& dir_name, bool resume, double time)
 {
     Impl& m = *impl_;
     m.output_dir = dir_name;
@@ -414,12 +414,12 @@ void DemBridge::open_output(const std::string& dir_name, bool resume)
     m.pvd_particles.reset(new dem::io::PvdSeries(dir / "particles.pvd", resume));
     m.pvd_bonds.reset(new dem::io::PvdSeries(dir / "bonds.pvd", resume));
     if (resume) {
-        m.pvd_particles->drop_after(m.sim.time());
-        m.pvd_bonds->drop_after(m.sim.time());
+        m.pvd_particles->drop_after(time);
+        m.pvd_bonds->drop_after(time);
     }
 }
 
-void DemBridge::write_output(const std::string& tag)
+void DemBridge::write_output(const std::string& tag, double time)
 {
     Impl& m = *impl_;
     if (!m.pvd_particles) throw std::logic_error("DemBridge::write_output before open_output");
@@ -432,18 +432,21 @@ void DemBridge::write_output(const std::string& tag)
     {
         // The shared frame plus what the coupling adds: the surface flag and the fluid loads.
         dem::io::VtpData d = dem::io::particle_frame(s);
+        d.time = time;
         d.point_data.push_back(dem::io::VtkArray::uint8("surface", 1, surf));
         d.point_data.push_back(dem::io::VtkArray::uint8("fixed", 1, p.fixed));
         d.point_data.push_back(dem::io::VtkArray::vectors("fluid_force", p.f_ext));
         d.point_data.push_back(dem::io::VtkArray::vectors("fluid_torque", p.t_ext));
         const std::string name = "particles_" + tag + ".vtp";
         dem::io::write_vtp(dir / "vtk" / name, d);
-        m.pvd_particles->add(s.time(), fs::path("vtk") / name);
+        m.pvd_particles->add(time, fs::path("vtk") / name);
     }
     {
         const std::string name = "bonds_" + tag + ".vtp";
-        dem::io::write_vtp(dir / "vtk" / name, dem::io::bond_frame(s));
-        m.pvd_bonds->add(s.time(), fs::path("vtk") / name);
+        dem::io::VtpData d = dem::io::bond_frame(s);
+        d.time = time;
+        dem::io::write_vtp(dir / "vtk" / name, d);
+        m.pvd_bonds->add(time, fs::path("vtk") / name);
     }
     dem::io::write_breaks(s, dir / "breaks.csv");
 }

@@ -135,12 +135,14 @@ public:
     std::size_t broken_bonds() const;
 
     /// Opens the ParaView series particles.pvd and bonds.pvd in `dir`; with
-    /// `resume` (a restart) the existing entries up to the current DEM time
-    /// are kept and later ones dropped.
-    void open_output(const std::string& dir, bool resume);
-    /// Writes vtk/particles_<tag>.vtp and vtk/bonds_<tag>.vtp, adds them to
-    /// the series, and rewrites breaks.csv (all events so far).
-    void write_output(const std::string& tag);
+    /// `resume` (a restart) the existing entries up to `time` (the fluid's
+    /// start time, s) are kept and later ones dropped.
+    void open_output(const std::string& dir, bool resume, double time);
+    /// Writes vtk/particles_<tag>.vtp and vtk/bonds_<tag>.vtp at `time` (the
+    /// fluid's time, s: the series' time axis is the fluid's, whatever the
+    /// DEM's own clock reads), adds them to the series, and rewrites
+    /// breaks.csv (all events so far).
+    void write_output(const std::string& tag, double time);
     void write_checkpoint(const std::string& file) const;
     void read_checkpoint(const std::string& file);
 

@@ -294,7 +294,7 @@ void Foam::demCoupling::restartDem()
     {
         try
         {
-            dem_->open_output(demDir_, resume);
+            dem_->open_output(demDir_, resume, runTime.value());
         }
         catch (const std::exception& e)
         {
@@ -500,7 +500,7 @@ void Foam::demCoupling::writeDem()
     {
         if (writeDem_)
         {
-            dem_->write_output(runTime.timeName());
+            dem_->write_output(runTime.timeName(), runTime.value());
         }
         dem_->write_checkpoint
         (
