@@ -40,6 +40,22 @@ diss=$(num "$s" dissipated_J)
 # 788 particles: 200 shell (r 0.6 mm) + 588 flesh (r 0.4 mm) at 5.05 m/s.
 ke0=$(awk 'BEGIN{pi=3.141592653589793; m=200*2600*4/3*pi*0.6e-3^3+588*1050*4/3*pi*0.4e-3^3; print 0.5*m*5.05^2}')
 if awk -v d="$diss" -v k="$ke0" 'BEGIN{exit !(d>=0 && d<k)}'; then echo "ok   dissipated $diss J in [0, $ke0)"; else echo "FAIL dissipated $diss J not in [0, $ke0)"; fail=1; fi
+# The slab's case leaves the dissipation tally off: its columns and keys are
+# left out (not zeros); with it on they are there and fracture_J > 0 once
+# bonds break.
+if head -n 1 "$run/quick/series.csv" | grep -q "diss_\|fracture_J" || grep -q '"fracture_J"' "$s" \
+    || ! grep -q '"dissipation_tally": false' "$s"; then
+    echo "FAIL tally off: series.csv or summary.json carries tally values"; fail=1
+else
+    echo "ok   tally off: no tally columns, \"dissipation_tally\": false"
+fi
+sed 's|^output: {|output: {dissipation_tally: true, |' "$run/case.yaml" > "$run/case_tally.yaml"
+clamdem run "$run/case_tally.yaml" --end 5.0e-5 --output "$run/tally" > "$run/log.tally" 2>&1 || { cat "$run/log.tally"; echo "FAIL: clamdem run (tally)"; fail=1; }
+head -n 1 "$run/tally/series.csv" | grep -q "diss_normal_J.*fracture_J" && grep -q '"dissipation_tally": true' "$run/tally/summary.json" \
+    && broken=$(tail -n 1 "$run/tally/series.csv" | cut -d, -f9) \
+    && awk -v f="$(num "$run/tally/summary.json" fracture_J)" -v b="$broken" 'BEGIN { exit !(f != "" && (b + 0 == 0 || f > 0)) }' \
+    && echo "ok   tally on: its columns, fracture_J $(num "$run/tally/summary.json" fracture_J) J for $broken broken bonds" \
+    || { echo "FAIL tally on: columns or fracture energy missing"; fail=1; }
 for f in particles.pvd bonds.pvd series.csv checkpoint.bin resolved.yaml; do
     [ -s "$run/quick/$f" ] || { echo "FAIL missing $f"; fail=1; }
 done

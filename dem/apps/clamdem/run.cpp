@@ -115,10 +115,15 @@ int cmd_run(int argc, char** argv)
     std::cout << "clamdem run: " << sim.particles.size() << " particles, " << sim.bonds.size() << " bonds, dt = "
               << sim.settings.time_step << " s (allowed " << tr.allowed << " s, " << tr.limiting << ")\n";
 
+    // The dissipation tally's columns only when it runs (output.dissipation_tally):
+    // without it they would read 0, as if nothing were dissipated.
+    const bool tally = sim.settings.dissipation_tally;
     std::vector<std::string> cols{"time_s", "kinetic_J", "rotational_J", "bond_elastic_J", "contact_elastic_J",
-                                  "gravity_potential_J", "work_in_J", "dissipated_J", "broken_bonds", "contacts",
-                                  "diss_normal_J", "diss_tangential_J", "diss_friction_J", "diss_rolling_J",
-                                  "diss_bond_J", "fracture_J"};
+                                  "gravity_potential_J", "work_in_J", "dissipated_J", "broken_bonds", "contacts"};
+    if (tally)
+        for (const char* c : {"diss_normal_J", "diss_tangential_J", "diss_friction_J", "diss_rolling_J", "diss_bond_J",
+                              "fracture_J"})
+            cols.push_back(c);
     const auto walls = sim.wall_names();
     for (const auto& w : walls)
         for (const char* c : {"_Fx_N", "_Fy_N", "_Fz_N", "_Tx_Nm", "_Ty_Nm", "_Tz_Nm"}) cols.push_back(w + c);
@@ -144,12 +149,14 @@ int cmd_run(int argc, char** argv)
         row[c++] = e.dissipated;
         row[c++] = static_cast<double>(sim.break_events().size());
         row[c++] = static_cast<double>(sim.contacts_in_touch());
-        row[c++] = e.dissipated_normal;
-        row[c++] = e.dissipated_tangential;
-        row[c++] = e.dissipated_friction;
-        row[c++] = e.dissipated_rolling;
-        row[c++] = e.dissipated_bond;
-        row[c++] = e.fracture;
+        if (tally) {
+            row[c++] = e.dissipated_normal;
+            row[c++] = e.dissipated_tangential;
+            row[c++] = e.dissipated_friction;
+            row[c++] = e.dissipated_rolling;
+            row[c++] = e.dissipated_bond;
+            row[c++] = e.fracture;
+        }
         for (const auto& L : sim.wall_loads()) {
             for (int k = 0; k < 3; ++k) row[c++] = L.force[k];
             for (int k = 0; k < 3; ++k) row[c++] = L.torque[k];
@@ -229,9 +236,12 @@ int cmd_run(int argc, char** argv)
     en["rotational_J"] = e.kinetic_rotational;
     en["bond_elastic_J"] = e.bond_elastic;
     en["dissipated_J"] = e.dissipated;
-    en["dissipated_tally_J"] = e.dissipated_tally();
-    en["fracture_J"] = e.fracture;
+    if (tally) {
+        en["dissipated_tally_J"] = e.dissipated_tally();
+        en["fracture_J"] = e.fracture;
+    }
     j["energies_final"] = en;
+    j["dissipation_tally"] = tally;
     j["wall_clock_s"] = wall_s;
     // Where the stepping time went (this invocation's steps; output is outside them).
     const PhaseTimes& ph = sim.phase_times();
