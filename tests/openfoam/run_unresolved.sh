@@ -155,6 +155,16 @@ rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
 rm -rf "$g/dem"
 sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"
 refused "$g" "but there is no DEM checkpoint" "a restart whose DEM checkpoints are gone"
+# The load history of the unresolved mode is named for what it holds: the
+# fluid force on the particles (particleLoads.dat, its Fz that of
+# particles.dat), no clam patch; no bonds.dat without bond types.
+pp=$run/settling_Gidaspow/postProcessing/demCoupling/0
+[ -f "$pp/particleLoads.dat" ] && [ ! -e "$pp/clamLoads.dat" ] && [ ! -e "$pp/bonds.dat" ] \
+    || fail "unresolved load history: $(ls "$pp" | tr '\n' ' ')(expected particleLoads.dat, no clamLoads.dat or bonds.dat)"
+paste <(lastRow "$pp/particleLoads.dat") <(lastRow "$pp/particles.dat") \
+    | awk '{ d = $4 - $26; if (d < 0) d = -d; exit !(d <= 1e-12 * ($26 < 0 ? -$26 : $26)) }' \
+    || fail "particleLoads.dat Fz is not particles.dat's"
+echo "run_unresolved: load history particleLoads.dat (Fz = particles.dat's), no clamLoads.dat or bonds.dat"
 # The DEM's ParaView series are on the fluid's time axis: every particles.pvd
 # and bonds.pvd timestep is the time of its file's name (the fluid's time
 # directory), also when the DEM restarts from its initial state at t > 0

@@ -331,25 +331,49 @@ void Foam::demCoupling::openFiles()
         os->precision(12);
     };
 
-    open(loadsFile_, "clamLoads.dat");
+    // The surface coupling loads a clam through its patch; the unresolved
+    // one loads the case's particles, which need not be a clam or bonded.
+    const bool clam = !isA<demCouplingModels::unresolved>(model_());
+    open(loadsFile_, clam ? "clamLoads.dat" : "particleLoads.dat");
     open(holderFile_, "holderReaction.dat");
-    open(bondsFile_, "bonds.dat");
+    const bool bonded = !dem_->bond_type_names().empty();
+    if (bonded)
+    {
+        open(bondsFile_, "bonds.dat");
+    }
 
     const vector c(dem_->centre(0), dem_->centre(1), dem_->centre(2));
 
     OFstream& L = *loadsFile_;
-    L << "# Fluid load on the clam (patch integrals) [N], moments about the"
-      << " clam centre " << c << " [N m]" << nl
-      << "# forceDefect, momentDefect: conservation of the mapping to"
-      << " particles, relative to sum|F_f| and sum|c_f - c||F_f|" << nl
-      << "# Time\tFx\tFy\tFz\tFpx\tFpy\tFpz\tFvx\tFvy\tFvz"
+    if (clam)
+    {
+        L << "# Fluid load on the clam (patch integrals) [N], moments about"
+          << " the clam centre " << c << " [N m]" << nl
+          << "# forceDefect, momentDefect: conservation of the mapping to"
+          << " particles, relative to sum|F_f| and sum|c_f - c||F_f|" << nl;
+    }
+    else
+    {
+        L << "# Fluid force on the particles, summed over them [N]: Fp the"
+          << " pressure-gradient and buoyancy forces, Fv the drag and"
+          << " viscous-stress forces; moments about " << c << " [N m]" << nl
+          << "# forceDefect: the fluid's momentum loss against the drag on"
+          << " the particles (two-way coupling; 0 one-way), relative to"
+          << " sum|drag|; momentDefect: unused (0)" << nl;
+    }
+    L << "# Time\tFx\tFy\tFz\tFpx\tFpy\tFpz\tFvx\tFvy\tFvz"
       << "\tMx\tMy\tMz\tforceDefect\tmomentDefect" << endl;
 
     OFstream& H = *holderFile_;
     H << "# Force [N] and moment about " << c
-      << " [N m] of the holder on the clam" << nl
+      << " [N m] of the holder on the " << (clam ? "clam" : "particles")
+      << " (zero without a holder)" << nl
       << "# Time\tFx\tFy\tFz\tMx\tMy\tMz" << endl;
 
+    if (!bonded)
+    {
+        return;
+    }
     OFstream& B = *bondsFile_;
     B << "# Broken bonds, and the maximum utilisation"
       << " max(sigma/sigma_c, tau/tau_c) of the intact bonds of each type"
@@ -464,15 +488,18 @@ void Foam::demCoupling::writeHistory()
             << holderF.z() << '\t' << holderM.x() << '\t' << holderM.y()
             << '\t' << holderM.z() << endl;
 
-        OFstream& b = *bondsFile_;
-        b   << t << '\t' << label(dem_->broken_bonds());
-        for (const clamfoam::BondUtilisation& u : util)
+        if (bondsFile_.valid())
         {
-            b   << '\t' << label(u.broken) << '\t' << u.utilisation << '\t'
-                << u.position[0] << '\t' << u.position[1] << '\t'
-                << u.position[2] << '\t' << u.region;
+            OFstream& b = *bondsFile_;
+            b   << t << '\t' << label(dem_->broken_bonds());
+            for (const clamfoam::BondUtilisation& u : util)
+            {
+                b   << '\t' << label(u.broken) << '\t' << u.utilisation
+                    << '\t' << u.position[0] << '\t' << u.position[1]
+                    << '\t' << u.position[2] << '\t' << u.region;
+            }
+            b   << endl;
         }
-        b   << endl;
     }
 
     Info<< "demCoupling: F = " << F << " N, M = " << L.moment()

@@ -46,11 +46,14 @@ Description
       smallest whole number with dt/n <= dt_DEM, and the DEM step becomes
       dt/n);
     - appends the load history (master only) to
-      postProcessing/demCoupling/\<startTime\>/: clamLoads.dat (total,
-      pressure and viscous force and moment about the clam centre, mapping
-      defects), holderReaction.dat (force and moment of the holder on the
-      clam) and bonds.dat (broken bonds and the maximum utilisation of each
-      bond type, with where it occurs).
+      postProcessing/demCoupling/\<startTime\>/: clamLoads.dat (mode
+      surface: total, pressure and viscous force and moment about the clam
+      centre, mapping defects) or particleLoads.dat (mode unresolved: the
+      fluid force on the particles, summed, its pressure-gradient/buoyancy
+      and drag/viscous parts, the momentum defect), holderReaction.dat
+      (force and moment of the holder) and, when the case has bond types,
+      bonds.dat (broken bonds and the maximum utilisation of each bond type,
+      with where it occurs).
     At write times write() writes (master only) the DEM as a ParaView series
     dem/particles.pvd and dem/bonds.pvd (files vtk/particles_\<time\>.vtp
     and vtk/bonds_\<time\>.vtp), dem/breaks.csv and the checkpoint
