@@ -19,6 +19,9 @@ VtpData particle_frame(const Simulation& s)
     d.point_data.push_back(VtkArray::vectors("force", p.f));
     d.point_data.push_back(
         VtkArray::int32("broken_bonds", 1, std::vector<std::int32_t>(p.broken_bonds.begin(), p.broken_bonds.end())));
+    std::vector<std::string> names;
+    for (int m = 0; m < s.materials.size(); ++m) names.push_back(s.materials[m].name);
+    d.field_strings.emplace_back("material_names", names);  // `material` indexes it
     return d;
 }
 
@@ -42,6 +45,9 @@ VtpData bond_frame(const Simulation& s)
         d.cell_data.push_back(VtkArray::float64("utilisation", 1, util));
         d.cell_data.push_back(VtkArray::int32("bond_type", 1, type));
     }
+    std::vector<std::string> names;
+    for (const BondType& t : s.bond_types) names.push_back(t.name);
+    d.field_strings.emplace_back("bond_type_names", names);  // `bond_type` indexes it
     return d;
 }
 

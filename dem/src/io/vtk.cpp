@@ -245,6 +245,19 @@ void write_vtp(const fs::path& path, const VtpData& d) {
     // ParaView shows a lone snapshot's time from this array.
     xml += "    <FieldData>\n";
     data_array(xml, path, "Float64", "TimeValue", 1, &d.time, 1, " NumberOfTuples=\"1\"", "      ");
+    // Text as VTK writes it in ascii: each string's character codes, then 0.
+    for (const auto& [name, strings] : d.field_strings) {
+        xml += "      <DataArray type=\"String\" Name=\"" + name + "\" NumberOfTuples=\"" +
+               std::to_string(strings.size()) + "\" format=\"ascii\">\n        ";
+        for (const std::string& str : strings) {
+            for (const unsigned char ch : str) {
+                if (ch == 0) throw IoError(path.string() + ": field '" + name + "': a text value holds a NUL");
+                xml += std::to_string(static_cast<int>(ch)) + " ";
+            }
+            xml += "0 ";
+        }
+        xml += "\n      </DataArray>\n";
+    }
     xml += "    </FieldData>\n";
     xml += "    <Piece NumberOfPoints=\"" + std::to_string(np) + "\" NumberOfVerts=\"" + std::to_string(nverts) +
            "\" NumberOfLines=\"" + std::to_string(nlines) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";

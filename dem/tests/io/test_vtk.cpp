@@ -9,6 +9,9 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace dem::io;
 using dem::io::test::slurp;
@@ -318,4 +321,35 @@ TEST_CASE("PvdSeries lists datasets in order and resumes", "[io]") {
     CHECK(entries_of() == E{{"0", "a.vtp"}});
     PvdSeries s(pvd);
     CHECK_THROWS_AS(s.add(std::nan(""), "x.vtp"), IoError);
+}
+
+TEST_CASE("write_vtp writes named text lists as FieldData String arrays", "[io]") {
+    TempDir dir("vtk_strings");
+    const auto p = dir / "names.vtp";
+    VtpData d = sample();
+    d.field_strings.push_back({"material_names", {"shell", "flesh", "stainless_steel"}});
+    d.field_strings.push_back({"empty", {}});
+    write_vtp(p, d);
+    const std::string xml = slurp(p);
+    // As VTK writes text in ascii: each string's character codes, then 0.
+    const std::string tag = "<DataArray type=\"String\" Name=\"material_names\" NumberOfTuples=\"3\" format=\"ascii\">";
+    const std::size_t at = xml.find(tag);
+    REQUIRE(at != std::string::npos);
+    CHECK(at > xml.find("<FieldData>"));
+    CHECK(at < xml.find("</FieldData>"));
+    std::istringstream codes(xml.substr(at + tag.size(), xml.find("</DataArray>", at) - at - tag.size()));
+    std::vector<std::string> got(1);
+    for (int c; codes >> c;) {
+        if (c == 0) got.emplace_back();
+        else got.back() += static_cast<char>(c);
+    }
+    got.pop_back();  // after the last 0
+    CHECK(got == std::vector<std::string>{"shell", "flesh", "stainless_steel"});
+    CHECK(xml.find("Name=\"empty\" NumberOfTuples=\"0\"") != std::string::npos);
+    // The binary arrays are unchanged by it.
+    check_bits(values<double>(arrays_in(xml, "PointData").at("radius")), d.point_data[0].f64);
+
+    VtpData bad = sample();
+    bad.field_strings.push_back({"names", {std::string("a\0b", 3)}});
+    CHECK_THAT(error_of(dir / "bad.vtp", bad), Catch::Contains("field 'names': a text value holds a NUL"));
 }

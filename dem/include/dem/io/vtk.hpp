@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dem::io {
@@ -45,6 +46,10 @@ struct VtpData {
     std::vector<VtkArray> point_data; ///< one tuple per point
     std::vector<VtkArray> cell_data;  ///< one tuple per line (or per vertex cell, see above)
     double time = 0.0;                ///< written as FieldData "TimeValue" [s]
+    /// Named lists of text, written as FieldData String arrays (ParaView's
+    /// Information panel lists them), e.g. the material names that the
+    /// integer `material` point array indexes.
+    std::vector<std::pair<std::string, std::vector<std::string>>> field_strings;
 };
 
 /// Writes `data` as a .vtp file in inline base64 binary (UInt32 headers,
