@@ -376,7 +376,7 @@ int cmd_drop_batch(int argc, char** argv)
                (p ? std::to_string(p->n) + "," + std::to_string(p->fractured) + "," + g(double(p->fractured) / p->n, 4) : ",,") +
                "\n";
         io::Json r = io::Json::object();
-        r["height_cm"] = 100 * heights[ih];
+        r["height_cm"] = std::stod(g(100 * heights[ih], 12));  // 115, not 114.99999999999999
         r["n"] = n;
         r["fractured"] = f;
         r["rate"] = n ? io::Json(rate) : io::Json();
