@@ -289,6 +289,10 @@ Study parse_study(const fs::path& file)
 // ---- per-stage state -------------------------------------------------------------
 struct State {
     std::string type;
+    // The fitted column: the study's response, or a stage's response_column.
+    // Only the study's response has a target, so only it gets e.
+    std::string response;
+    bool on_target = true;
     std::vector<std::size_t> fidx;  // study factor indices varied by the stage
     std::vector<Factor> box;        // their coding (low/high) in this stage
     Rows coded;
@@ -352,6 +356,7 @@ public:
             fs::create_directories(dir);
             State S;
             S.type = st.type;
+            S.response = s_.response.name;
             try {
                 if (st.type == "pb" || st.type == "factorial") screening(st, S, dir);
                 else if (st.type == "steepest") steepest(st, S, dir);
@@ -428,9 +433,10 @@ private:
         std::vector<std::string> h{"run"};
         for (const auto& f : S.box) h.push_back(f.name + " coded");
         for (const auto& f : S.box) h.push_back(f.name + " actual" + (f.unit.empty() ? "" : " (" + f.unit + ")"));
-        h.push_back(s_.response.name + (s_.response.unit.empty() ? "" : " (" + s_.response.unit + ")"));
+        h.push_back(S.on_target ? s_.response.name + (s_.response.unit.empty() ? "" : " (" + s_.response.unit + ")")
+                                : S.response);
         if (predicted) h.push_back("predicted");
-        h.push_back("e (%)");
+        if (S.on_target) h.push_back("e (%)");
         std::map<std::vector<double>, int> count;
         for (const auto& x : S.coded) ++count[x];
         std::vector<std::vector<io::HtmlCell>> rows;
@@ -445,7 +451,7 @@ private:
             for (double v : S.actual[i]) r.emplace_back(fmt(v), css);
             r.emplace_back(fmt(S.y[i]), css);
             if (predicted) r.emplace_back(fmt((*predicted)[i]), css);
-            r.emplace_back(fmt(100 * relative_error(S.y[i], s_.target), 3), css);
+            if (S.on_target) r.emplace_back(fmt(100 * relative_error(S.y[i], s_.target), 3), css);
             rows.push_back(r);
         }
         html_.table(h, rows, caption);
@@ -558,6 +564,11 @@ private:
         }
         const bool actual = st.y.has("units") && st.y.child("units").choice({"coded", "actual"}) == "actual";
         const std::string rc = st.y.has("response_column") ? st.y.child("response_column").str() : s_.response.name;
+        S.response = rc;
+        S.on_target = rc == s_.response.name;
+        if (!S.on_target && st.type == "steepest")
+            st.y.child("response_column").fail("a steepest path looks for the run nearest the target, so it reads the study's "
+                                               "response '" + s_.response.name + "', not '" + rc + "'");
         std::vector<std::size_t> cols;
         try {
             for (const auto& f : S.box) cols.push_back(t.column_index(f.name));
@@ -750,16 +761,17 @@ private:
         o << "run";
         for (const auto& f : S.box) o << "," << f.name << "_coded";
         for (const auto& f : S.box) o << "," << f.name << "_actual";
-        o << "," << s_.response.name;
+        o << "," << S.response;
         if (extra) o << "," << extra_name;
-        o << ",relative_error\n";
+        o << (S.on_target ? ",relative_error\n" : "\n");
         for (std::size_t i = 0; i < S.coded.size(); ++i) {
             o << S.labels[i];
             for (double v : S.coded[i]) o << "," << fmt(v, 6);
             for (double v : S.actual[i]) o << "," << fmt(v, 6);
             o << "," << fmt(S.y[i], 8);
             if (extra) o << "," << fmt((*extra)[i], 8);
-            o << "," << fmt(relative_error(S.y[i], s_.target), 6) << "\n";
+            if (S.on_target) o << "," << fmt(relative_error(S.y[i], s_.target), 6);
+            o << "\n";
         }
         io::write_file_atomic(p, o.str());
     }
@@ -768,13 +780,15 @@ private:
     {
         md_ << "| run |";
         for (const auto& f : S.box) md_ << " " << f.name << " coded | " << f.name << " actual |";
-        md_ << " " << s_.response.name << " | e |\n|---|";
+        md_ << " " << S.response << (S.on_target ? " | e |\n|---|" : " |\n|---|");
         for (std::size_t k = 0; k < S.box.size(); ++k) md_ << "---|---|";
-        md_ << "---|---|\n";
+        md_ << (S.on_target ? "---|---|\n" : "---|\n");
         for (std::size_t i = 0; i < S.coded.size(); ++i) {
             md_ << "| " << S.labels[i] << " |";
             for (std::size_t k = 0; k < S.box.size(); ++k) md_ << " " << fmt(S.coded[i][k]) << " | " << fmt(S.actual[i][k]) << " |";
-            md_ << " " << fmt(S.y[i]) << " | " << fmt(relative_error(S.y[i], s_.target), 3) << " |\n";
+            md_ << " " << fmt(S.y[i]) << " |";
+            if (S.on_target) md_ << " " << fmt(relative_error(S.y[i], s_.target), 3) << " |";
+            md_ << "\n";
         }
         md_ << "\n";
     }
@@ -907,6 +921,10 @@ private:
     void steepest(const Stage& st, State& S, const fs::path& dir)
     {
         const State* P = st.y.has("from") ? &from(st.y.child("from"), {"pb", "factorial"}) : nullptr;
+        if (P && !P->on_target)
+            st.y.child("from").fail("stage '" + st.y.child("from").str() + "' fits the column '" + P->response +
+                                    "', not the study's response '" + s_.response.name + "': its effects point nowhere "
+                                    "near the target");
         stage_factors(st, S);
         const int steps = st.y.has("steps") ? st.y.child("steps").integer(1, 100) : 5;
         const double step = st.y.has("step") ? st.y.child("step").num(1e-6, 100) : 1.0;
@@ -1095,12 +1113,12 @@ private:
         log_ << "R2 " << fmt(m.r2) << ", adj R2 " << fmt(m.adj_r2) << ", pred R2 " << fmt(m.pred_r2) << ", adeq precision "
              << fmt(m.adeq_precision) << "\n";
         design_table_md(S);
-        plot::write_svg(dir / "residuals.svg", residual_figure(m, s_.response.name));
-        plot::write_svg(dir / "predicted_vs_actual.svg", predicted_vs_actual_figure(m, s_.response.name));
+        plot::write_svg(dir / "residuals.svg", residual_figure(m, S.response));
+        plot::write_svg(dir / "predicted_vs_actual.svg", predicted_vs_actual_figure(m, S.response));
         for (int i = 0; i < k; ++i)
             for (int j = i + 1; j < k; ++j) {
                 const std::string f = "contour_" + S.box[i].name + "_" + S.box[j].name + ".svg";
-                plot::write_svg(dir / f, contour_figure(m, S.box, i, j, s_.response.name, s_.target));
+                plot::write_svg(dir / f, contour_figure(m, S.box, i, j, S.response, S.on_target ? s_.target : nan_v));
                 md_ << "![" << f << "](" << st_rel(st, f) << ")\n";
             }
         md_ << "\n";
@@ -1177,6 +1195,9 @@ private:
     void optimise(const Stage& st, State& S, const fs::path& dir)
     {
         const State& P = from(st.y.required("from"), {"bbd", "ccd"});
+        if (!P.on_target)
+            st.y.child("from").fail("stage '" + st.y.child("from").str() + "' fits the column '" + P.response +
+                                    "', not the study's response '" + s_.response.name + "': it has no target to optimise for");
         S.fidx = P.fidx;
         S.box = P.box;
         S.fit = P.fit;

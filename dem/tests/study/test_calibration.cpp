@@ -121,6 +121,17 @@ TEST_CASE("calibrate: the paper's tables, analysed and flagged", "[study][calibr
                           Catch::Contains("centre_points"));
     spit(tmp / "bad2.yaml", head + "stages:\n  - {name: s, type: bbd, factors: [X1, X9]}\n");
     CHECK_THROWS_WITH(run_calibration(tmp / "bad2.yaml", {}, log), Catch::Contains("unknown factor 'X9'"));
+    // A fit of another column (response_column) has no target: no optimum from it, no path from its effects.
+    spit(tmp / "bad_e.yaml", head + stages +
+                                 "    allow_design_errors: true\n    response_column: relative_error_percent\n"
+                                 "  - {name: optimum, type: optimise, from: surface}\n");
+    CHECK_THROWS_WITH(run_calibration(tmp / "bad_e.yaml", {}, log),
+                      Catch::Contains("bad_e.yaml:23: stages[3].from: stage 'surface' fits the column 'relative_error_percent', "
+                                      "not the study's response 'F_sim_N'"));
+    spit(tmp / "bad_e2.yaml", head + "stages:\n  - {name: screening, type: pb, table: table4_plackett_burman.csv, "
+                                     "response_column: run}\n"
+                                     "  - {name: path, type: steepest, from: screening, factors: [X7, X3]}\n");
+    CHECK_THROWS_WITH(run_calibration(tmp / "bad_e2.yaml", {}, log), Catch::Contains("its effects point nowhere near the target"));
     spit(tmp / "bad3.yaml", head + "stages:\n  - {name: s, type: pb}\n");
     CHECK_THROWS_WITH(run_calibration(tmp / "bad3.yaml", {}, log), Catch::Contains("response.command is not set"));
 }
@@ -256,6 +267,18 @@ TEST_CASE("calibrate: report.html of the paper-tables study", "[study][calibrate
                          Catch::Contains("<tr><td>Cor Total</td>") && Catch::Contains("<tr><td>Lack of Fit</td>"));
     CHECK_THAT(html, Catch::Contains("<tr><td>R²</td><td>" + fmt4(bbd.at("fit").at("r2").as_double()) + "</td></tr>"));
     CHECK_THAT(html, Catch::Contains("<td>Adequate precision</td>"));
+    // The paper's printed intercept 3.37594 is the force model's intercept in
+    // actual units (beside its coded coefficients), and its R^2 0.9600 and
+    // adjusted R^2 0.9134 are those of the same design fitted to its E % column.
+    CHECK(bbd.at("coefficients").at(0).at("actual").as_double() == Approx(3.37594).margin(5e-6));
+    const auto e_fit = dem::io::read_json(out / "surface_E/analysis.json").at("fit");
+    CHECK(e_fit.at("r2").as_double() == Approx(0.9600).margin(5e-5));
+    CHECK(e_fit.at("adj_r2").as_double() == Approx(0.9134).margin(5e-5));
+    CHECK(bbd.at("fit").at("r2").as_double() == Approx(0.9151).margin(5e-5));
+    // That stage's tables name its column and give no e (it has no target).
+    const std::string e_csv = slurp(out / "surface_E/design.csv");
+    CHECK_THAT(e_csv.substr(0, e_csv.find('\n')), Catch::EndsWith("X7_actual,relative_error_percent,predicted"));
+    CHECK_THAT(html, Catch::Contains("<th>relative_error_percent</th><th>predicted</th></tr>"));
 
     // The plots the stages write, embedded by relative path, and present.
     for (const char* f : {"screening/pareto.svg", "path/path.svg", "surface/residuals.svg", "surface/predicted_vs_actual.svg",

@@ -43,6 +43,16 @@ stages:
     corrections:
       - {run: 16, coded: [0, -1, 0, 1], note: "printed as a copy of run 3; (0,-1,0,+1) is missing"}
       - {run: 19, coded: [0, 0, 0, 0], note: "printed as a copy of run 12; the third centre point is missing"}
+  - name: surface_E                 # the same corrected table with Table 6's E % column as the
+    type: bbd                       # response: the paper's R^2 0.9600 and adjusted R^2 0.9134
+    factors: [X1, X3, X6, X7]       # are this fit's, not the force model's (0.915, 0.816)
+    centre_points: 3
+    box_from: path
+    table: tables/table6_box_behnken_as_printed.csv
+    response_column: relative_error_percent
+    corrections:
+      - {run: 16, coded: [0, -1, 0, 1], note: "as in stage surface"}
+      - {run: 19, coded: [0, 0, 0, 0], note: "as in stage surface"}
   - name: optimum
     type: optimise
     from: surface
