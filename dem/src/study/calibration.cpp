@@ -780,17 +780,68 @@ private:
     {
         md_ << "| run |";
         for (const auto& f : S.box) md_ << " " << f.name << " coded | " << f.name << " actual |";
-        md_ << " " << S.response << (S.on_target ? " | e |\n|---|" : " |\n|---|");
+        md_ << " " << S.response << (S.on_target ? " | e (%) |\n|---|" : " |\n|---|");
         for (std::size_t k = 0; k < S.box.size(); ++k) md_ << "---|---|";
         md_ << (S.on_target ? "---|---|\n" : "---|\n");
         for (std::size_t i = 0; i < S.coded.size(); ++i) {
             md_ << "| " << S.labels[i] << " |";
             for (std::size_t k = 0; k < S.box.size(); ++k) md_ << " " << fmt(S.coded[i][k]) << " | " << fmt(S.actual[i][k]) << " |";
             md_ << " " << fmt(S.y[i]) << " |";
-            if (S.on_target) md_ << " " << fmt(relative_error(S.y[i], s_.target), 3) << " |";
+            if (S.on_target) md_ << " " << fmt(100 * relative_error(S.y[i], s_.target), 3) << " |";
             md_ << "\n";
         }
         md_ << "\n";
+    }
+
+    // A steepest stage read from a table that also has the path computed from
+    // its screening: the computed points (coded and actual), and how far the
+    // table's runs lie from them, so a reader sees whether the table follows
+    // the path it is said to follow.
+    void path_against_table(const State& S)
+    {
+        const SteepestPath& path = *S.path;
+        const Rows actual = to_actual(S.box, path.coded);
+        std::vector<std::string> h{"step"};
+        for (const auto& f : S.box) h.push_back(f.name + " coded");
+        for (const auto& f : S.box) h.push_back(f.name + " actual" + (f.unit.empty() ? "" : " (" + f.unit + ")"));
+        md_ << "The path computed from the screening effects (not run here):\n\n| step |";
+        for (const auto& f : S.box) md_ << " " << f.name << " coded | " << f.name << " actual |";
+        md_ << "\n|---|";
+        for (std::size_t k = 0; k < S.box.size(); ++k) md_ << "---|---|";
+        md_ << "\n";
+        std::vector<std::vector<io::HtmlCell>> rows;
+        for (std::size_t i = 0; i < path.coded.size(); ++i) {
+            md_ << "| " << i << " |";
+            std::vector<io::HtmlCell> r{io::HtmlCell(std::to_string(i))};
+            for (std::size_t k = 0; k < S.box.size(); ++k) md_ << " " << fmt(path.coded[i][k]) << " | " << fmt(actual[i][k]) << " |";
+            md_ << "\n";
+            for (double v : path.coded[i]) r.emplace_back(fmt(v));
+            for (double v : actual[i]) r.emplace_back(fmt(v));
+            rows.push_back(r);
+        }
+        html_.table(h, rows, "The path computed from the screening effects (step 0: the centre of the screening box)");
+        // Each table run's distance (coded units) to the nearest computed point.
+        double worst = 0;
+        int worst_run = 0;
+        for (std::size_t i = 0; i < S.coded.size(); ++i) {
+            double best = HUGE_VAL;
+            for (const auto& q : path.coded) {
+                double d2 = 0;
+                for (std::size_t k = 0; k < q.size(); ++k) d2 += (S.coded[i][k] - q[k]) * (S.coded[i][k] - q[k]);
+                best = std::min(best, std::sqrt(d2));
+            }
+            if (best > worst) {
+                worst = best;
+                worst_run = S.labels[i];
+            }
+        }
+        const std::string note =
+            worst <= 0.05 ? "The table's runs lie on the computed path (within 0.05 coded units)."
+                          : "The table's runs do not follow the computed path: run " + std::to_string(worst_run) + " lies " +
+                                fmt(worst, 3) + " coded units from its nearest point.";
+        md_ << "\n" << note << "\n\n";
+        html_.paragraph(note, worst <= 0.05 ? "" : "note");
+        summary_.push_back({"path: " + note, worst <= 0.05 ? "" : "note"});
     }
 
     io::Json factors_json(const State& S)
@@ -964,6 +1015,7 @@ private:
         }
         if (st.y.has("table")) {
             load_table(st, S);
+            if (S.path) path_against_table(S);
         } else {
             if (!P) st.y.fail("a steepest stage needs `from: STAGE` (to compute the path) or a `table`");
             S.coded = S.path->coded;

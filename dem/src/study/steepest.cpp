@@ -33,9 +33,14 @@ SteepestPath steepest_path(const std::vector<std::string>& f, const std::vector<
 std::string SteepestPath::description() const
 {
     std::ostringstream o;
-    o << "steepest " << (ascent ? "ascent" : "descent") << " from " << (coded.empty() ? 0 : coded.size() - 1)
-      << " steps of " << step << " coded units of the base factor " << factors[base] << "; per step:";
-    for (std::size_t j = 0; j < factors.size(); ++j) o << " " << factors[j] << " " << (direction[j] >= 0 ? "+" : "") << step * direction[j];
+    o << "steepest " << (ascent ? "ascent" : "descent") << " from (";
+    const std::vector<double> start = coded.empty() ? std::vector<double>(factors.size(), 0.0) : coded.front();
+    for (std::size_t j = 0; j < factors.size(); ++j) o << (j ? ", " : "") << start[j];
+    o << ") in " << (coded.empty() ? 0 : coded.size() - 1) << " steps of " << step
+      << " coded units along the base factor " << factors[base]
+      << ", the others in proportion to their coefficients; per step:";
+    for (std::size_t j = 0; j < factors.size(); ++j)
+        o << (j ? "," : "") << " " << factors[j] << " " << (direction[j] >= 0 ? "+" : "") << step * direction[j];
     return o.str();
 }
 

@@ -246,8 +246,18 @@ TEST_CASE("calibrate: report.html of the paper-tables study", "[study][calibrate
     // The design table in coded and actual units.
     CHECK_THAT(html, Catch::Contains("<th>X1 coded</th>") && Catch::Contains("<th>X7 actual (Pa)</th>"));
 
-    // Path: the best run marked.
+    // Path: the best run marked; the path computed from the screening beside
+    // the table, which does not follow it (Table 5 walks from all-low to
+    // all-high; the steepest path descends from the centre).
     CHECK_THAT(html, Catch::Contains("<td class=\"ok\">2</td>") && Catch::Contains("Smallest error: run 2"));
+    const std::string md = slurp(out / "report.md");
+    CHECK_THAT(md, Catch::Contains("Path: steepest descent from (0, 0, 0, 0) in 5 steps of 0.4 coded units along the base "
+                                   "factor X7, the others in proportion to their coefficients; per step: X7 -0.4, X3 -0.233393"));
+    CHECK_THAT(md, Catch::Contains("| 5 | -1 | 1e+06 | -1 | 4e+12 | -1 | 1e+11 | -1 | 1e+11 |"));
+    CHECK_THAT(md, Catch::Contains("The table's runs do not follow the computed path: run 6 lies 2 coded units from its "
+                                   "nearest point."));
+    CHECK_THAT(md, Catch::Contains("| 2 | -0.591 | 1.92e+07 | -0.5944 | 1.13e+13 | -0.6 | 2.8e+11 | -0.591 | 1.92e+12 | 4.7 | "
+                                   "0.642 |"));  // e in %
 
     // Table 6 as printed: the design check's findings marked as failures.
     CHECK_THAT(html, Catch::Contains("<td class=\"fail\">duplicated run: runs 3 and 16 are all (0,-1,0,-1)") &&
