@@ -1,5 +1,6 @@
 #include "dem/io/yaml_node.hpp"
 #include "dem/study/calibration.hpp"
+#include "dem/study/canonical.hpp"
 
 #include "dem/core/types.hpp"
 #include "dem/io/atomic_file.hpp"
@@ -323,6 +324,9 @@ std::string fmt_p(double p)
     std::snprintf(b, sizeof b, "%.4f", p);
     return b;
 }
+
+// A p value in a markdown table: significant at 5 % gets a star.
+std::string md_p(double p) { return fmt_p(p) + (std::isfinite(p) && p < 0.05 ? " *" : ""); }
 
 class Calibration {
 public:
@@ -907,7 +911,7 @@ private:
                              fmt(e.coefficient), fmt(e.se), fmt(e.t), p_cell(e.p), fmt(e.contribution_percent, 3)});
             md_ << "| " << e.rank << " | " << e.factor << " | " << fmt(S.box[j].low) << " | " << fmt(S.box[j].high) << " | "
                 << fmt(e.effect) << " | " << fmt(e.coefficient) << " | " << fmt(e.se) << " | " << fmt(e.t) << " | "
-                << fmt_p(e.p) << " | " << fmt(e.contribution_percent, 3) << " |\n";
+                << md_p(e.p) << " | " << fmt(e.contribution_percent, 3) << " |\n";
             csv << e.rank << "," << e.factor << "," << fmt(S.box[j].low, 10) << "," << fmt(S.box[j].high, 10) << ","
                 << fmt(e.effect, 10) << "," << fmt(e.coefficient, 10) << "," << fmt(e.se, 10) << "," << fmt(e.t, 10) << ","
                 << fmt(e.p, 10) << "," << fmt(e.contribution_percent, 6) << "\n";
@@ -924,14 +928,16 @@ private:
         }
         std::string order;
         for (auto j : a.by_size) order += (order.empty() ? "" : ", ") + a.effects[j].factor;
-        md_ << "\nRanking by |effect|: " << order << ".\n\n![Pareto chart](" << st_rel(st, "pareto.svg") << ")\n\n";
+        md_ << "\n\\* p < 0.05. Contribution %: the factor's sum of squares over the total sum of squares of the "
+               "responses (SS_j / SS_total).\n\nRanking by |effect|: "
+            << order << ".\n\n![Pareto chart](" << st_rel(st, "pareto.svg") << ")\n\n";
         log_ << "ranking by |effect|: " << order << "\n";
         design_table_md(S);
         html_.heading("Main effects", 3);
         html_.table({"rank", "factor", "low", "high", "effect", "coefficient", "se(effect)", "t", "p", "contribution %"}, hrows,
                     "Main effects (coded -1/+1; error from " + fmt(a.df_error) + " df" +
                         (st.type == "pb" ? ", the unused Plackett-Burman columns" : "") + "; t crit " + fmt(a.t_crit) +
-                        "; p < 0.05 marked)");
+                        "; p < 0.05 marked; contribution: SS_j / SS_total)");
         html_.paragraph("Ranking by |effect|: " + order + ".");
         html_.figure(st_rel(st, "pareto.svg"), "Pareto chart of the effects");
         html_.heading("Design", 3);
@@ -1118,7 +1124,7 @@ private:
             const auto& q = m.coef[t];
             crows.push_back({q.term, fmt(q.estimate), fmt(q.se), fmt(q.t), p_cell(q.p),
                              "[" + fmt(q.ci_low) + ", " + fmt(q.ci_high) + "]", fmt(q.vif, 3), fmt(act[t], 6)});
-            md_ << "| " << q.term << " | " << fmt(q.estimate) << " | " << fmt(q.se) << " | " << fmt(q.t) << " | " << fmt_p(q.p)
+            md_ << "| " << q.term << " | " << fmt(q.estimate) << " | " << fmt(q.se) << " | " << fmt(q.t) << " | " << md_p(q.p)
                 << " | [" << fmt(q.ci_low) << ", " << fmt(q.ci_high) << "] | " << fmt(q.vif, 3) << " | " << fmt(act[t], 6) << " |\n";
             csv << q.term << "," << fmt(q.estimate, 12) << "," << fmt(q.se, 12) << "," << fmt(q.t, 12) << "," << fmt(q.p, 12)
                 << "," << fmt(q.ci_low, 12) << "," << fmt(q.ci_high, 12) << "," << fmt(q.vif, 8) << "," << fmt(act[t], 12) << "\n";
@@ -1134,14 +1140,16 @@ private:
             cj.push_back(o);
         }
         io::write_file_atomic(dir / "coefficients.csv", csv.str());
-        md_ << "\nANOVA (partial sums of squares):\n\n| source | SS | df | MS | F | p |\n|---|---|---|---|---|---|\n";
+        md_ << "\n\\* p < 0.05. The actual-unit intercept is the prediction with every factor at 0 in its actual "
+               "unit: it belongs with the actual-unit coefficients only, not in front of the coded ones.\n"
+            << "\nANOVA (partial sums of squares):\n\n| source | SS | df | MS | F | p |\n|---|---|---|---|---|---|\n";
         std::ostringstream acsv;
         acsv << "source,ss,df,ms,f,p\n";
         io::Json aj = io::Json::array();
         for (const auto& r : m.anova) {
             arows.push_back({r.source, fmt(r.ss), fmt(r.df), fmt(r.ms), fmt(r.f), p_cell(r.p)});
             md_ << "| " << r.source << " | " << fmt(r.ss) << " | " << r.df << " | " << fmt(r.ms) << " | " << fmt(r.f) << " | "
-                << fmt_p(r.p) << " |\n";
+                << md_p(r.p) << " |\n";
             acsv << r.source << "," << fmt(r.ss, 12) << "," << r.df << "," << fmt(r.ms, 12) << "," << fmt(r.f, 12) << ","
                  << fmt(r.p, 12) << "\n";
             io::Json o = io::Json::object();
@@ -1287,6 +1295,44 @@ private:
             summary_.push_back({st.name + ": predicted " + fmt(o.prediction.mean) + ", 95 % PI [" + fmt(o.prediction.pi_low) +
                                     ", " + fmt(o.prediction.pi_high) + "]",
                                 ""});
+        }
+        // The shape of the fitted surface, and why one target leaves the
+        // parameters free (canonical.hpp).
+        {
+            const CanonicalAnalysis c = canonical_analysis(*P.fit);
+            std::string text = "Canonical analysis of the fitted surface: ";
+            io::Json cj = io::Json::object(), xs = io::Json::object(), ev = io::Json::array();
+            if (c.nature == "ridge") {
+                text += "a ridge (an eigenvalue of B is 0), no single stationary point";
+            } else {
+                text += "stationary point at coded (";
+                for (std::size_t k = 0; k < c.stationary.size(); ++k) {
+                    text += (k ? ", " : "") + fmt(c.stationary[k], 3);
+                    xs[S.box[k].name] = c.stationary[k];
+                }
+                text += "), " + std::string(c.inside ? "inside" : "outside") + " the box, predicted " + fmt(c.response) +
+                        ": a " + c.nature;
+                cj["stationary_coded"] = xs;
+                cj["stationary_response"] = c.response;
+                cj["inside_box"] = c.inside;
+            }
+            text += "; eigenvalues of B";
+            for (std::size_t k = 0; k < c.eigenvalues.size(); ++k) {
+                text += (k ? ", " : " ") + fmt(c.eigenvalues[k], 3);
+                ev.push_back(c.eigenvalues[k]);
+            }
+            if (o.miss <= 1e-6 * std::abs(s_.target) && S.box.size() > 1)
+                text += ". The target is met on a whole " + std::to_string(S.box.size() - 1) +
+                        "-dimensional surface of settings (wherever the prediction equals it), so this setting is one of "
+                        "many: the target alone does not identify the " +
+                        std::to_string(S.box.size()) + " parameters.";
+            else
+                text += ".";
+            cj["nature"] = c.nature;
+            cj["eigenvalues"] = ev;
+            j["canonical"] = cj;
+            md_ << text << "\n\n";
+            html_.paragraph(text);
         }
         j["stage"] = st.name;
         j["type"] = "optimise";

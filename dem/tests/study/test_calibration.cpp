@@ -285,6 +285,20 @@ TEST_CASE("calibrate: report.html of the paper-tables study", "[study][calibrate
     CHECK(e_fit.at("r2").as_double() == Approx(0.9600).margin(5e-5));
     CHECK(e_fit.at("adj_r2").as_double() == Approx(0.9134).margin(5e-5));
     CHECK(bbd.at("fit").at("r2").as_double() == Approx(0.9151).margin(5e-5));
+    // The optimum's canonical analysis: the corrected force surface has a
+    // saddle inside the box (an independent recomputation gave coded (0.50,
+    // 0.09, 0.46, 0.31), 4.789, eigenvalues -0.282, -0.159, -0.046, +0.028).
+    const auto can = dem::io::read_json(out / "optimum/analysis.json").at("canonical");
+    CHECK(can.at("nature").as_string() == "saddle point");
+    CHECK(can.at("inside_box").as_bool());
+    CHECK(can.at("stationary_response").as_double() == Approx(4.789).margin(5e-4));
+    const double xs[] = {0.50, 0.09, 0.46, 0.31}, ev[] = {-0.282, -0.159, -0.046, 0.028};
+    const char* fn[] = {"X1", "X3", "X6", "X7"};
+    for (int k = 0; k < 4; ++k) {
+        CHECK(can.at("stationary_coded").at(fn[k]).as_double() == Approx(xs[k]).margin(0.005));
+        CHECK(can.at("eigenvalues").at(k).as_double() == Approx(ev[k]).margin(5e-4));
+    }
+    CHECK_THAT(html, Catch::Contains("The target is met on a whole 3-dimensional surface of settings"));
     // That stage's tables name its column and give no e (it has no target).
     const std::string e_csv = slurp(out / "surface_E/design.csv");
     CHECK_THAT(e_csv.substr(0, e_csv.find('\n')), Catch::EndsWith("X7_actual,relative_error_percent,predicted"));
