@@ -39,6 +39,14 @@ std::pair<int, int> read_pair(const Ctx& c, const MaterialTable& mats)
     return {mats.require(p.item(0).str(), p.where()), mats.require(p.item(1).str(), p.where())};
 }
 
+// A list entry named by its pair, as a calibration key names it
+// ("bonds.types[pair=shell,flesh]"): in messages about its values, the entry
+// is found by what it is, not by its place in the list.
+Ctx by_pair(const Ctx& list, const Ctx& entry, const std::string& a, const std::string& b)
+{
+    return Ctx(entry.file(), entry.node(), list.path() + "[pair=" + a + "," + b + "]");
+}
+
 std::string fmt_num(double v)
 {
     std::ostringstream o;
@@ -132,11 +140,12 @@ static RunSettings load_case_node(const Ctx& top, const std::filesystem::path& b
     const Ctx inter = required(top, "interactions");
     if (!inter.node().IsSequence()) inter.fail("expected a list of material pairs");
     for (std::size_t k = 0; k < inter.node().size(); ++k) {
-        const Ctx c = inter.item(k);
-        c.keys({"pair", "restitution", "static_friction", "rolling_friction"});
-        const auto [a, b] = read_pair(c, sim.materials);
+        const Ctx at = inter.item(k);
+        const auto [a, b] = read_pair(at, sim.materials);
         if (sim.materials.has_interaction(a, b))
-            c.fail("the pair [" + sim.materials[a].name + ", " + sim.materials[b].name + "] is given twice");
+            at.fail("the pair [" + sim.materials[a].name + ", " + sim.materials[b].name + "] is given twice");
+        const Ctx c = by_pair(inter, at, sim.materials[a].name, sim.materials[b].name);
+        c.keys({"pair", "restitution", "static_friction", "rolling_friction"});
         sim.materials.set_interaction(a, b, Interaction{required(c, "restitution").num(0, 1, true),
                                                         required(c, "static_friction").num(0, 10),
                                                         required(c, "rolling_friction").num(0, 10)});
@@ -169,13 +178,14 @@ static RunSettings load_case_node(const Ctx& top, const std::filesystem::path& b
         const Ctx types = required(b, "types");
         if (!types.node().IsSequence()) types.fail("expected a list of bond types");
         for (std::size_t k = 0; k < types.node().size(); ++k) {
-            const Ctx t = types.item(k);
+            const Ctx at = types.item(k);
+            BondType bt;
+            std::tie(bt.material_a, bt.material_b) = read_pair(at, sim.materials);
+            bt.name = sim.materials[bt.material_a].name + "-" + sim.materials[bt.material_b].name;
+            if (sim.bond_type_of(bt.material_a, bt.material_b) >= 0) at.fail("bond type " + bt.name + " is defined twice");
+            const Ctx t = by_pair(types, at, sim.materials[bt.material_a].name, sim.materials[bt.material_b].name);
             t.keys({"pair", "normal_stiffness", "shear_stiffness", "normal_strength", "shear_strength", "radius_factor",
                     "damping_ratio", "strength_weibull_modulus", "rate_coefficient", "reference_rate"});
-            BondType bt;
-            std::tie(bt.material_a, bt.material_b) = read_pair(t, sim.materials);
-            bt.name = sim.materials[bt.material_a].name + "-" + sim.materials[bt.material_b].name;
-            if (sim.bond_type_of(bt.material_a, bt.material_b) >= 0) t.fail("bond type " + bt.name + " is defined twice");
             bt.normal_stiffness = required(t, "normal_stiffness").num(0, 1e30, true);
             bt.shear_stiffness = required(t, "shear_stiffness").num(0, 1e30, true);
             bt.normal_strength = required(t, "normal_strength").num(0, 1e40, true);

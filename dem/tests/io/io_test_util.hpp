@@ -1,57 +1,12 @@
 #pragma once
-// Shared helpers for the io tests: a scratch folder and raw file access.
+// Shared helpers for the io tests: a scratch folder and raw file access
+// (dem/tests/files.hpp).
 
-#include <atomic>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <string>
-#include <string_view>
-
-#include <unistd.h>
+#include "../files.hpp"
 
 namespace dem::io::test {
-
-/// A fresh folder under the system temp dir, removed with its contents.
-class TempDir {
-public:
-    explicit TempDir(std::string_view tag) {
-        static std::atomic<int> counter{0};
-        path_ = std::filesystem::temp_directory_path() /
-                ("clamdem_io_" + std::string(tag) + "_" + std::to_string(::getpid()) + "_" +
-                 std::to_string(counter++));
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    std::filesystem::path operator/(std::string_view name) const { return path_ / std::string(name); }
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    std::filesystem::path path_;
-};
-
-inline std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-inline void spit(const std::filesystem::path& p, std::string_view content) {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-}
-
-/// Number of entries in a folder, to catch stray temporary files.
-inline std::size_t entries_in(const std::filesystem::path& dir) {
-    std::size_t n = 0;
-    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
-    return n;
-}
-
-} // namespace dem::io::test
+using dem::test::entries_in;
+using dem::test::slurp;
+using dem::test::spit;
+using dem::test::TempDir;
+}  // namespace dem::io::test

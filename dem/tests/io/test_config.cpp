@@ -137,6 +137,18 @@ TEST_CASE("Bad case files give errors with file, line and key", "[io][config]")
         const auto d = err(replace(good, "interactions:\n", "interactions:\n  - {pair: [shell, shell], restitution: 0.3, static_friction: 0.4, rolling_friction: 0.2}\n"));
         CHECK_THAT(d, Catch::Contains(":6:") && Catch::Contains("interactions[1]: the pair [shell, shell] is given twice"));
     }
+    SECTION("an interaction's and a bond type's values name the entry by its pair (as calibration keys do)")
+    {
+        const auto m = err(replace(good, "restitution: 0.28", "restitution: 1.5"));
+        CHECK_THAT(m, Catch::Contains(":6: interactions[pair=shell,steel].restitution: value 1.5 is outside the accepted "
+                                      "range (0, 1]"));
+        const std::string bonds = "bonds:\n  types:\n    - {pair: [shell, shell], normal_stiffness: 1e12, "
+                                  "shear_stiffness: 1e12, normal_strength: -5, shear_strength: 1e7}\n";
+        CHECK_THAT(err(std::string(good) + bonds),
+                   Catch::Contains(":15: bonds.types[pair=shell,shell].normal_strength: value -5 is outside"));
+        CHECK_THAT(err(std::string(good) + replace(bonds, "normal_strength: -5", "normal_strenth: 5")),
+                   Catch::Contains(":15: bonds.types[pair=shell,shell].normal_strenth: unknown key 'normal_strenth'"));
+    }
 }
 
 TEST_CASE("Bad particle files give errors with file, line and column", "[io][config]")
