@@ -928,9 +928,17 @@ private:
         }
         std::string order;
         for (auto j : a.by_size) order += (order.empty() ? "" : ", ") + a.effects[j].factor;
+        // The main-effects model as a whole (its ANOVA row): whether the
+        // screening found anything beyond noise at all.
+        std::string model_test;
+        for (const auto& r : a.fit.anova)
+            if (r.source == "Model" && std::isfinite(r.f))
+                model_test = "The main-effects model as a whole: F(" + fmt(r.df) + ", " + fmt(a.df_error) + ") = " + fmt(r.f) +
+                             ", p = " + fmt_p(r.p) + (r.p < 0.05 ? " (significant at 5 %)." : " (not significant at 5 %).");
         md_ << "\n\\* p < 0.05. Contribution %: the factor's sum of squares over the total sum of squares of the "
-               "responses (SS_j / SS_total).\n\nRanking by |effect|: "
-            << order << ".\n\n![Pareto chart](" << st_rel(st, "pareto.svg") << ")\n\n";
+               "responses (SS_j / SS_total). "
+            << model_test << "\n\nRanking by |effect|: " << order << ".\n\n![Pareto chart](" << st_rel(st, "pareto.svg")
+            << ")\n\n";
         log_ << "ranking by |effect|: " << order << "\n";
         design_table_md(S);
         html_.heading("Main effects", 3);
@@ -938,7 +946,7 @@ private:
                     "Main effects (coded -1/+1; error from " + fmt(a.df_error) + " df" +
                         (st.type == "pb" ? ", the unused Plackett-Burman columns" : "") + "; t crit " + fmt(a.t_crit) +
                         "; p < 0.05 marked; contribution: SS_j / SS_total)");
-        html_.paragraph("Ranking by |effect|: " + order + ".");
+        html_.paragraph((model_test.empty() ? "" : model_test + " ") + "Ranking by |effect|: " + order + ".");
         html_.figure(st_rel(st, "pareto.svg"), "Pareto chart of the effects");
         html_.heading("Design", 3);
         design_table_html(S, "Design in coded and actual units, with the response and e = |F_exp - F_sim| / F_exp", nullptr,

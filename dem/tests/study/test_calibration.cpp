@@ -233,7 +233,10 @@ TEST_CASE("calibrate: report.html of the paper-tables study", "[study][calibrate
         CHECK_THAT(html, Catch::Contains(h));
 
     // Screening: the paper's ranking, the effects table with the numbers of analysis.json.
-    CHECK_THAT(html, Catch::Contains("<p>Ranking by |effect|: X7, X3, X1, X6, X8, X5, X2, X4.</p>"));
+    // The screening model as a whole is not significant (F(8, 3) = 5.64, p = 0.091 by an
+    // independent recomputation), which the paper's "p < 0.01" for four factors hides.
+    CHECK_THAT(html, Catch::Contains("<p>The main-effects model as a whole: F(8, 3) = 5.636, p = 0.0913 (not significant "
+                                     "at 5 %). Ranking by |effect|: X7, X3, X1, X6, X8, X5, X2, X4.</p>"));
     const auto pb = dem::io::read_json(out / "screening/analysis.json");
     const auto& e0 = pb.at("effects").at(0);
     CHECK_THAT(html, Catch::Contains("<tr><td>1</td><td>X7</td><td>1e+06</td><td>9e+07</td><td>" +
