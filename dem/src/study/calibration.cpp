@@ -949,7 +949,8 @@ private:
         html_.paragraph((model_test.empty() ? "" : model_test + " ") + "Ranking by |effect|: " + order + ".");
         html_.figure(st_rel(st, "pareto.svg"), "Pareto chart of the effects");
         html_.heading("Design", 3);
-        design_table_html(S, "Design in coded and actual units, with the response and e = |F_exp - F_sim| / F_exp", nullptr,
+        design_table_html(S, S.on_target ? "Design in coded and actual units, with the response and e = |F_exp - F_sim| / F_exp"
+                                         : "Design in coded and actual units, with the response", nullptr,
                           static_cast<std::size_t>(-1), &c);
         stage_files(st, {"design.csv", "effects.csv", "analysis.json"});
         summary_.push_back({st.name + ": ranking by |effect| " + order, ""});
@@ -1251,7 +1252,9 @@ private:
             }
         if (!cf.empty()) html_.figures(cf, cc);
         html_.heading("Design", 3);
-        design_table_html(S, "Design in coded and actual units, with the response, the model's prediction and e", &m.fitted,
+        design_table_html(S, S.on_target ? "Design in coded and actual units, with the response, the model's prediction and e"
+                                         : "Design in coded and actual units, with the response and the model's prediction",
+                          &m.fitted,
                           static_cast<std::size_t>(-1), &c);
         stage_files(st, {"design.csv", "coefficients.csv", "anova.csv", "analysis.json"});
         summary_.push_back({st.name + ": R² " + fmt(m.r2) + ", adjusted R² " + fmt(m.adj_r2) + ", predicted R² " +
