@@ -68,11 +68,11 @@ int cmd_compare(int argc, char** argv)
     const study::ComparisonModel model = load_model(files[0], parallel);
     const study::MeasurementSet data = study::read_measurements(files[1]);
     const auto conditions = study::conditions_of(data);
-    std::vector<study::Variant> variants = {{"model", {}, {}}};
+    std::vector<study::Variant> variants = {{"model", {}, {}, {}}};
     if (!with.empty()) {
         std::string label = "model +";
         for (const auto& [k, s] : with) label += " " + k + "=" + num(s);
-        variants.push_back({label, with, {}});
+        variants.push_back({label, with, {}, {}});
     }
     if (!quiet)
         std::cerr << "clamdem compare: " << data.records.size() << " records at " << conditions.size() << " conditions, "

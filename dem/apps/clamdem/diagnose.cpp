@@ -5,16 +5,22 @@
 //  1. Runs the model at every measured condition (baseline), once per model
 //     parameter at value x (1 + step) (sensitivities J), and once per
 //     candidate effect at its reference strength (signatures S). Measurement
-//     effects reuse the stored force histories: no extra simulation.
+//     effects reuse the stored force histories: no extra simulation. The
+//     candidates and the refinement below run at the conditions of the
+//     fitted records only; the held-out conditions are simulated for the
+//     baseline, the sensitivities and the confirmed model (a condition with
+//     no fitted record costs no candidate or refinement run).
 //  2. Recalibrates the parameters (linearised), projects out of residuals and
 //     signatures what recalibration can absorb, selects a sparse combination
 //     of signatures by extended BIC with half-sample bagging, and gives each
 //     candidate an inclusion probability, a strength with a 95 % interval and
 //     an identifiability index.
-//  3. Confirms an explanation by simulating the leader at its fitted strength
-//     (two secant refinements at most, since a signature is a secant, not a
-//     tangent), recalibrating again and comparing: chi2 and EBIC before and
-//     after, and the error on held-out conditions.
+//  3. Refines the leader's strength on its simulated, nonlinear response
+//     (study/strength_refinement.hpp: at most 5 run sets, 12 for a
+//     measurement effect, since a signature is a secant, not a tangent) and
+//     confirms the explanation: the effect on at that strength, recalibrated
+//     again, chi2 and EBIC before and after, and the error on the held-out
+//     conditions.
 // Options:
 //   --holdout NAME=VALUE   hold out the records at this condition (repeatable;
 //                          e.g. height=1.15 or orientation=dorsal); they are not
@@ -199,14 +205,21 @@ int cmd_diagnose(int argc, char** argv)
         if (model.effects.count(e.name) && model.effects.at(e.name) > 0) continue;
         cands.push_back(&e);
     }
-    // Variants: baseline, parameter steps, candidates.
-    std::vector<study::Variant> vars = {{"baseline", {}, {}}};
+    // The conditions with fitted records and those with held-out ones (a
+    // condition may have both): the candidates and the refinement are
+    // simulated at the fitted ones only, since nothing else of them is read.
+    std::vector<bool> fit_at(conds.size(), false), hold_at(conds.size(), false);
+    for (std::size_t i : fit) fit_at[study::condition_index(conds, data.records[i])] = true;
+    for (std::size_t i : hold) hold_at[study::condition_index(conds, data.records[i])] = true;
+    // Variants: baseline, parameter steps (everywhere: the held-out errors
+    // are recalibrated with them), candidates.
+    std::vector<study::Variant> vars = {{"baseline", {}, {}, {}}};
     for (std::size_t j = 0; j < p; ++j) {
         std::vector<double> f(p, 1.0);
         f[j] = 1 + model.parameters[j].step;
-        vars.push_back({"d " + model.parameters[j].name, {}, f});
+        vars.push_back({"d " + model.parameters[j].name, {}, f, {}});
     }
-    for (const auto* e : cands) vars.push_back({e->name, {{e->name, e->reference_strength}}, {}});
+    for (const auto* e : cands) vars.push_back({e->name, {{e->name, e->reference_strength}}, {}, fit_at});
     if (!quiet)
         std::cerr << "clamdem diagnose: " << fit.size() << " records to fit, " << hold.size() << " held out; " << p
                   << " parameters, " << cands.size() << " candidate effects\n";
@@ -274,7 +287,7 @@ int cmd_diagnose(int argc, char** argv)
                                                   {e.reference_strength, cc[lead_k].signature * e.reference_strength}};
         std::vector<std::vector<study::Observables>> smp_m = {base, pred[1 + p + lead_k]};  // beside smp
         auto simulate = [&](double sv) {
-            smp_m.push_back(study::predict(model, conds, {{"refine " + e.name, {{e.name, sv}}, {}}}, progress)[0]);
+            smp_m.push_back(study::predict(model, conds, {{"refine " + e.name, {{e.name, sv}}, {}, fit_at}}, progress)[0]);
             return standardised(data, conds, fit, u, &smp_m.back(), base);
         };
         // Measurement effects cost no simulation, so they may take more steps.
@@ -285,6 +298,19 @@ int cmd_diagnose(int argc, char** argv)
         refined = e.name;
         s_final = fin.strength;
         m_final = smp_m[fin.sample];
+        // The chosen sample at the held-out conditions it was not simulated at.
+        std::vector<bool> missing(conds.size(), false);
+        bool any_missing = false;
+        for (std::size_t c = 0; c < conds.size(); ++c) {
+            missing[c] = hold_at[c] && m_final[c].empty();
+            any_missing = any_missing || missing[c];
+        }
+        if (any_missing) {
+            const auto held = study::predict(model, conds, {{"refine " + e.name, {{e.name, s_final}}, {}, missing}},
+                                             progress)[0];
+            for (std::size_t c = 0; c < conds.size(); ++c)
+                if (missing[c]) m_final[c] = held[c];
+        }
         cc[lead_k].signature = smp[fin.sample].D / fin.strength;
         se_local = fin.se;
     }
@@ -349,7 +375,7 @@ int cmd_diagnose(int argc, char** argv)
         }
         const std::vector<study::Observables> m1 = (d.selected.size() == 1 && d.selected[0] == refined)
                                                        ? m_final
-                                                       : study::predict(model, conds, {{"confirm", on, {}}}, progress)[0];
+                                                       : study::predict(model, conds, {{"confirm", on, {}, {}}}, progress)[0];
         const Eigen::VectorXd r1 = standardised(data, conds, fit, u, nullptr, m1);
         const Eigen::VectorXd delta1 = p ? Eigen::VectorXd(J.colPivHouseholderQr().solve(r1)) : Eigen::VectorXd();
         const Eigen::VectorXd z1 = p ? Eigen::VectorXd(r1 - J * delta1) : r1;

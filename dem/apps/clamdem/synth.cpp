@@ -160,7 +160,7 @@ int cmd_synth(int argc, char** argv)
     std::string label = "truth";
     for (const auto& [k, s] : hidden) label += " " + k + "=" + num(s);
     if (!quiet) std::cerr << "clamdem synth: " << label << ", " << grid.size() << " conditions x " << n << " replicates\n";
-    const auto pred = study::predict(model, grid, {{label, hidden, {}}}, quiet ? nullptr : &std::cerr);
+    const auto pred = study::predict(model, grid, {{label, hidden, {}, {}}}, quiet ? nullptr : &std::cerr);
 
     fs::create_directories(out);
     Rng rng{seed * 0x2545F4914F6CDD1Dull + 7};

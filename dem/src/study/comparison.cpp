@@ -186,6 +186,9 @@ std::vector<std::vector<Observables>> predict(const ComparisonModel& m, const st
         if (!var.factors.empty() && var.factors.size() != m.parameters.size())
             throw std::invalid_argument("predict: variant '" + var.label + "' has " + std::to_string(var.factors.size()) +
                                         " parameter factors for " + std::to_string(m.parameters.size()) + " parameters");
+        if (!var.at.empty() && var.at.size() != conditions.size())
+            throw std::invalid_argument("predict: variant '" + var.label + "' names " + std::to_string(var.at.size()) +
+                                        " conditions of " + std::to_string(conditions.size()));
         std::map<std::string, double> on = m.effects;
         for (const auto& [k, s] : var.effects) on[k] = s;
         std::vector<const effects::Effect*> drop_effects, spec_effects;
@@ -230,6 +233,7 @@ std::vector<std::vector<Observables>> predict(const ComparisonModel& m, const st
         int population = m.specimens;
         for (const auto* e : spec_effects) population *= e->population;
         for (std::size_t c = 0; c < conditions.size(); ++c) {
+            if (!var.at.empty() && !var.at[c]) continue;
             for (int k = 0; k < population; ++k) {
                 YAML::Node d = YAML::Clone(m.drop);
                 for (const auto& [name, val] : conditions[c].values) {

@@ -96,12 +96,15 @@ std::vector<Condition> conditions_of(const MeasurementSet& set);
 /// Index of a record's condition in `conditions`.
 std::size_t condition_index(const std::vector<Condition>& conditions, const Measurement& m);
 
-/// A model variant: effects switched on (added to the model's own) and the
-/// parameters' relative factors (value x factor; empty: all 1).
+/// A model variant: effects switched on (added to the model's own), the
+/// parameters' relative factors (value x factor; empty: all 1) and the
+/// conditions it is simulated at (at[c]; empty: all; the others are left
+/// without observables).
 struct Variant {
     std::string label;
     std::map<std::string, double> effects;
     std::vector<double> factors;
+    std::vector<bool> at;
 };
 
 using Observables = std::map<std::string, double>;
