@@ -1,6 +1,6 @@
 // Hidden-effect tests of the model-against-measurement loop (issue 7), with
 // the project's own simulator: `clamdem synth` makes drop-test data from the
-// elastic quick clam (data/hidden_effects/) with exactly one effect switched
+// elastic test clam (data/hidden_effects/) with exactly one effect switched
 // on in the truth and not in the model; `clamdem compare` and
 // `clamdem diagnose` must find it.
 //
@@ -53,7 +53,7 @@ std::string exe() { return std::string("\"") + CLAMDEM_EXE + "\""; }
 void stage_inputs()
 {
     fs::create_directories(work);
-    for (const char* f : {"model.yaml", "synth.yaml", "drop_elastic.yaml", "clam_quick.yaml", "model_gauge.yaml",
+    for (const char* f : {"model.yaml", "synth.yaml", "drop_elastic.yaml", "clam_test.yaml", "model_gauge.yaml",
                           "synth_gauge.yaml", "drop_elastic_gauge.yaml"})
         fs::copy_file(inputs / f, work / f, fs::copy_options::overwrite_existing);
 }
@@ -124,7 +124,7 @@ void check_found(const std::string& effect, double truth)
 TEST_CASE("hidden effects: fixture", "[.][hidden-effects]")
 {
     stage_inputs();
-    require_ok(exe() + " build clam_quick.yaml", "log.build");
+    require_ok(exe() + " build clam_test.yaml", "log.build");
     // Prime the run cache: the baseline, sensitivities and every signature.
     require_ok(exe() + " synth synth.yaml --output data_null_1 --quiet", "log.synth_null_1");
     require_ok(exe() + " diagnose model.yaml data_null_1/measurements.yaml --holdout height=1.15 --no-confirm --output "

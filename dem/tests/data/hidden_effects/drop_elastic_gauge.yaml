@@ -1,11 +1,11 @@
-# The drop test behind the hidden-effect tests: the quick clam
-# (tutorials/clamdem/clamModel/clam_quick.yaml) with bonds too strong to break.
+# The drop test behind the hidden-effect tests: the test clam
+# (clam_test.yaml) with bonds too strong to break.
 # Why: once bonds break, a single drop's rebound and contact duration are
 # chaotic in the inputs (a 1 % change of height moves e_eff by 6 %: see
 # the hidden-effect notes in dem/README.md), so signatures made from
 # single runs would be noise. The elastic clam responds smoothly, which is what
 # a test of the diagnosis method needs.
-model: model_quick
+model: model_test
 height: 1.15
 orientation: flat
 max_time: 1.5e-3

@@ -1,4 +1,4 @@
-# The model under test: the elastic quick clam, its gauge ideal (it reports
+# The model under test: the elastic test clam, its gauge ideal (it reports
 # the contact force), two calibratable parameters.
 format: clamfoam-comparison-model
 drop: drop_elastic.yaml

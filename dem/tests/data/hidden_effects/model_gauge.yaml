@@ -1,4 +1,4 @@
-# The confounding control: the elastic quick clam read through a 6 kHz load
+# The confounding control: the elastic test clam read through a 6 kHz load
 # cell whose natural frequency is itself a calibratable parameter. The effect
 # measurement_chain (a slower cell) is then the same physics as recalibrating
 # that parameter, and diagnose must say so.
