@@ -82,6 +82,10 @@ if(CLAMDEM_NATIVE)
 endif()
 set_source_files_properties(${CLAMDEM_KERNEL_FILES} PROPERTIES COMPILE_OPTIONS "${CLAMDEM_KERNEL_OPTIONS}")
 set_source_files_properties(${CLAMDEM_SELECT_FILES} PROPERTIES COMPILE_OPTIONS "${CLAMDEM_SELECT_OPTIONS}")
+# Eigen and yaml-cpp parsed once for the library's files (build time only:
+# the kernels, with options of their own, go without).
+target_precompile_headers(clamdem PRIVATE <Eigen/Dense> <yaml-cpp/yaml.h>)
+set_source_files_properties(${CLAMDEM_KERNEL_FILES} ${CLAMDEM_SELECT_FILES} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # Calls inside the shared library bind locally (no PLT), so the force kernels
 # inline across functions.
 target_compile_options(clamdem PRIVATE -fno-semantic-interposition)
@@ -103,6 +107,10 @@ if(CLAMDEM_TESTS)
     add_executable(clamdem_tests ${CLAMDEM_TEST_SOURCES})
     target_link_libraries(clamdem_tests PRIVATE clamdem Catch2::Catch2)
     target_compile_options(clamdem_tests PRIVATE ${CLAMDEM_WARNINGS})
+    # Catch2's single header compiled once for all the test files (main.cpp
+    # defines CATCH_CONFIG_MAIN before it includes the header, so it goes without).
+    target_precompile_headers(clamdem_tests PRIVATE <catch2/catch.hpp> <Eigen/Dense> <yaml-cpp/yaml.h>)
+    set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
     target_compile_definitions(clamdem_tests PRIVATE
         CLAMDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
         CLAMDEM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/clamdem/calibration/tables"
