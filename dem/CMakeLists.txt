@@ -132,7 +132,7 @@ if(CLAMDEM_TESTS)
         add_test(NAME dem.hiddenEffects.${c} COMMAND clamdem_tests "hidden effects: ${c}")
         set_tests_properties(dem.hiddenEffects.${c} PROPERTIES FIXTURES_REQUIRED hidden_effects TIMEOUT 1200 COST 500)
     endforeach()
-    set_tests_properties(dem.hiddenEffects.orientation_scatter PROPERTIES COST 900 TIMEOUT 2400)
+    set_tests_properties(dem.hiddenEffects.orientation_scatter PROPERTIES COST 900 TIMEOUT 1200)
     # The ABI stamp's script (dem/core/abi.hpp).
     add_test(NAME dem.abiStamp COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_abi_stamp.sh ${CMAKE_COMMAND}
                                        ${CMAKE_CURRENT_SOURCE_DIR}/cmake/abi_stamp.cmake)

@@ -86,11 +86,13 @@ set_tests_properties(clamdem.clamDrop.batch PROPERTIES TIMEOUT 600)
 
 # The calibration chain on the DEM drop test (tutorials/clamdem/calibration/
 # drop_chain.yaml): PB -> steepest -> BBD -> optimum -> verification within the
-# target uncertainty; about 4-5 min on 2 cores.
+# target uncertainty; about 3-4 min on 2 cores.
 add_test(NAME clamdem.calibration.dropChain
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/calibration_drop_quick.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(clamdem.calibration.dropChain PROPERTIES TIMEOUT 900)
+# COST: the longest test starts first (on a fresh clone CTest has no timings
+# of its own and would start it last, leaving a core idle while it runs).
+set_tests_properties(clamdem.calibration.dropChain PROPERTIES TIMEOUT 900 COST 2000)
 
 # --- jet case tests ---
 # Stagnation check: a 5 MPa round water jet on a rigid plate at 2 nozzle

@@ -2,7 +2,7 @@
 # clamfoam integration test: the calibration chain end to end on the DEM
 # drop test (tutorials/clamdem/calibration/drop_chain.yaml, coarse clam):
 # PB-12 -> steepest path -> Box-Behnken (4 factors) -> optimum -> verification,
-# 2 processes. About 4-5 min on 2 cores.
+# 2 processes. About 3-4 min on 2 cores.
 #   - clamdem calibrate succeeds and writes report.md, report.html and every stage's analysis;
 #   - the verification run is within the target uncertainty (4.67 +- 0.8 N);
 #   - a second call reruns nothing.
