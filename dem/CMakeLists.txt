@@ -123,7 +123,7 @@ if(CLAMDEM_TESTS)
     catch_discover_tests(clamdem_tests TEST_PREFIX "dem." WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     # The hidden-effect tests of compare/diagnose (tests/study/test_hidden_effects.cpp):
     # hidden Catch2 cases that run the simulator, sharing one run cache that
-    # the fixture primes (about 75 s on 2 cores), then up to 2 min per case.
+    # the fixture primes (75-120 s on 2 cores), then up to 2 min per case.
     set(CLAMDEM_HIDDEN_CASES measurement_chain orientation_scatter size_mass_scatter air_drag null omission confounding)
     add_test(NAME dem.hiddenEffects.fixture COMMAND clamdem_tests "hidden effects: fixture")
     # COST: the longest tests start first, so the short ones fill the other slots.

@@ -8,19 +8,20 @@
 //     effects reuse the stored force histories: no extra simulation. The
 //     candidates and the refinement below run at the conditions of the
 //     fitted records only; the held-out conditions are simulated for the
-//     baseline, the sensitivities and the confirmed model (a condition with
-//     no fitted record costs no candidate or refinement run).
+//     baseline, the sensitivities and the confirmed model only.
 //  2. Recalibrates the parameters (linearised), projects out of residuals and
 //     signatures what recalibration can absorb, selects a sparse combination
 //     of signatures by extended BIC with half-sample bagging, and gives each
 //     candidate an inclusion probability, a strength with a 95 % interval and
 //     an identifiability index.
 //  3. Refines the leader's strength on its simulated, nonlinear response
-//     (study/strength_refinement.hpp: at most 5 run sets, 12 for a
-//     measurement effect, since a signature is a secant, not a tangent) and
-//     confirms the explanation: the effect on at that strength, recalibrated
+//     (study/strength_refinement.hpp: at most 5 + 1 run sets at the fitted
+//     conditions, 12 + 1 for a measurement effect, since a signature is a
+//     secant, not a tangent) and confirms the explanation: the effect on at
+//     that strength (simulated at the held-out conditions now), recalibrated
 //     again, chi2 and EBIC before and after, and the error on the held-out
-//     conditions.
+//     conditions. `refinement_runs` in diagnosis.json counts the refinement's
+//     run sets, not the held-out one.
 // Options:
 //   --holdout NAME=VALUE   hold out the records at this condition (repeatable;
 //                          e.g. height=1.15 or orientation=dorsal); they are not
@@ -205,12 +206,11 @@ int cmd_diagnose(int argc, char** argv)
         if (model.effects.count(e.name) && model.effects.at(e.name) > 0) continue;
         cands.push_back(&e);
     }
-    // The conditions with fitted records and those with held-out ones (a
-    // condition may have both): the candidates and the refinement are
-    // simulated at the fitted ones only, since nothing else of them is read.
-    std::vector<bool> fit_at(conds.size(), false), hold_at(conds.size(), false);
+    // The conditions of the fitted records (a condition's records are all
+    // fitted or all held out): the candidates and the refinement are
+    // simulated there only, since nothing else of them is read.
+    std::vector<bool> fit_at(conds.size(), false);
     for (std::size_t i : fit) fit_at[study::condition_index(conds, data.records[i])] = true;
-    for (std::size_t i : hold) hold_at[study::condition_index(conds, data.records[i])] = true;
     // Variants: baseline, parameter steps (everywhere: the held-out errors
     // are recalibrated with them), candidates.
     std::vector<study::Variant> vars = {{"baseline", {}, {}, {}}};
@@ -269,7 +269,8 @@ int cmd_diagnose(int argc, char** argv)
     // quadratic interpolation of its simulated responses D(s) (samples at 0,
     // the reference strength and each new estimate, until an estimate lies
     // within a quarter of its standard error of the last simulated one; at
-    // most 5 new run sets, 12 for a measurement effect, which costs none), and
+    // most 5 new run sets and one more for the chosen strength, 12 + 1 for a
+    // measurement effect, which costs none; at the fitted conditions), and
     // the diagnosis is redone with its secant at that strength.
     std::string refined;
     double s_final = 0, se_local = 0;
@@ -297,20 +298,7 @@ int cmd_diagnose(int argc, char** argv)
         refine_runs = fin.simulations;
         refined = e.name;
         s_final = fin.strength;
-        m_final = smp_m[fin.sample];
-        // The chosen sample at the held-out conditions it was not simulated at.
-        std::vector<bool> missing(conds.size(), false);
-        bool any_missing = false;
-        for (std::size_t c = 0; c < conds.size(); ++c) {
-            missing[c] = hold_at[c] && m_final[c].empty();
-            any_missing = any_missing || missing[c];
-        }
-        if (any_missing) {
-            const auto held = study::predict(model, conds, {{"refine " + e.name, {{e.name, s_final}}, {}, missing}},
-                                             progress)[0];
-            for (std::size_t c = 0; c < conds.size(); ++c)
-                if (missing[c]) m_final[c] = held[c];
-        }
+        m_final = smp_m[fin.sample];  // at the fitted conditions
         cc[lead_k].signature = smp[fin.sample].D / fin.strength;
         se_local = fin.se;
     }
@@ -373,9 +361,26 @@ int cmd_diagnose(int argc, char** argv)
             }
             on[k] = final_s[k];
         }
-        const std::vector<study::Observables> m1 = (d.selected.size() == 1 && d.selected[0] == refined)
-                                                       ? m_final
-                                                       : study::predict(model, conds, {{"confirm", on, {}, {}}}, progress)[0];
+        std::vector<study::Observables> m1;
+        if (d.selected.size() == 1 && d.selected[0] == refined) {
+            // The refined sample as simulated, and now at the held-out
+            // conditions too (the same runs as a refinement there).
+            m1 = m_final;
+            std::vector<bool> missing(conds.size(), false);
+            bool any_missing = false;
+            for (std::size_t c = 0; c < conds.size(); ++c) {
+                missing[c] = m1[c].empty();
+                any_missing = any_missing || missing[c];
+            }
+            if (any_missing) {
+                const auto held =
+                    study::predict(model, conds, {{"refine " + refined, {{refined, s_final}}, {}, missing}}, progress)[0];
+                for (std::size_t c = 0; c < conds.size(); ++c)
+                    if (missing[c]) m1[c] = held[c];
+            }
+        } else {
+            m1 = study::predict(model, conds, {{"confirm", on, {}, {}}}, progress)[0];
+        }
         const Eigen::VectorXd r1 = standardised(data, conds, fit, u, nullptr, m1);
         const Eigen::VectorXd delta1 = p ? Eigen::VectorXd(J.colPivHouseholderQr().solve(r1)) : Eigen::VectorXd();
         const Eigen::VectorXd z1 = p ? Eigen::VectorXd(r1 - J * delta1) : r1;

@@ -27,7 +27,7 @@ ComparisonModel stand_in_model(const TempDir& tmp)
     const fs::path exe = tmp / "fake_clamdem";
     spit(exe, "#!/bin/sh\n"
               "h=$(sed -n 's/^height: *//p' \"$2\")\n"
-              "echo \"$h\" >> \"" + (tmp / "calls.txt").string() + "\"\n"
+              "echo \"$h\" >> \"$(dirname \"$0\")/calls.txt\"\n"
               "mkdir -p \"$4\"\n"
               "printf 'time_s,plate_force_N\\n0,0\\n1e-4,%s\\n2e-4,0\\n' \"$h\" > \"$4/force.csv\"\n"
               "printf '{\"peak_force\": {\"raw_N\": %s}, \"impulse_N_s\": 1, \"contact\": {\"duration_s\": 1e-4}, "
