@@ -366,13 +366,9 @@ int cmd_diagnose(int argc, char** argv)
             // The refined sample as simulated, and now at the held-out
             // conditions too (the same runs as a refinement there).
             m1 = m_final;
-            std::vector<bool> missing(conds.size(), false);
-            bool any_missing = false;
-            for (std::size_t c = 0; c < conds.size(); ++c) {
-                missing[c] = m1[c].empty();
-                any_missing = any_missing || missing[c];
-            }
-            if (any_missing) {
+            std::vector<bool> missing(conds.size());
+            for (std::size_t c = 0; c < conds.size(); ++c) missing[c] = m1[c].empty();
+            if (std::find(missing.begin(), missing.end(), true) != missing.end()) {
                 const auto held =
                     study::predict(model, conds, {{"refine " + refined, {{refined, s_final}}, {}, missing}}, progress)[0];
                 for (std::size_t c = 0; c < conds.size(); ++c)
