@@ -10,10 +10,12 @@
 // mapped loads onto the particles), advance (DEM sub-steps) and the holder
 // reaction. The global operator new of this binary counts its calls in
 // fluid steps 2 to 20. The faces move by 1 um a step, so the nearest-particle
-// search runs every step. Checks (exit status 1 on a failure): no
-// allocation in steps 2 to 20; the mapped force equals the face total
+// search runs every step. The history the coupling writes after each step
+// (holder reaction, bond utilisation) is part of the step. Checks (exit
+// status 1 on a failure): no allocation in steps 2 to 20; the mapped force equals the face total
 // (relative 1e-12) every step; the centre of mass moves as the net load and
-// gravity say (relative 1e-6); a step above the allowed one, given later,
+// gravity say (relative 1e-6); the bond utilisation is that of one
+// shell-shell type, loaded but unbroken, at a bond centre inside the block; a step above the allowed one, given later,
 // is still refused.
 #include "count_allocations.hpp"
 #include "dem_bridge.hpp"
@@ -100,6 +102,7 @@ int main()
         }
     }
     std::vector<std::size_t> nearest;
+    std::vector<clamfoam::BondUtilisation> util;
     std::vector<double> force_acc(3 * ns), couple_acc(3 * ns);
     double scales[2];
     double target_force[3] = {0, 0, 0}, target_moment[3] = {0, 0, 0};
@@ -143,6 +146,7 @@ int main()
         dem.advance(20, dt);
         double hf[3], hm[3];
         dem.holder_reaction(hf, hm);
+        dem.bond_utilisation(util);
     }
     counting = false;
     in_loop = allocations.load();
@@ -155,6 +159,19 @@ int main()
         check(allocations.load() >= in_loop + 2, "the allocation counter counts a new vector (2 allocations)");
     }
     char line[160];
+    check(util.size() == 1 && util[0].type == "shell-shell", "one bond type, shell-shell");
+    if (util.size() == 1) {
+        const clamfoam::BondUtilisation& u = util[0];
+        std::snprintf(line, sizeof line, "shell-shell utilisation %.3e in (0, 1), %zu broken", u.utilisation, u.broken);
+        check(u.utilisation > 0 && u.utilisation < 1 && u.broken == 0, line);
+        // The outermost centres start 2a from the middle and move by ~1e-8 m.
+        const double reach = 2 * a + 1e-6;
+        bool inside = true;
+        for (double c : u.position) inside = inside && std::abs(c) <= reach;
+        std::snprintf(line, sizeof line, "its bond centre (%.3e, %.3e, %.3e) m lies inside the block (|c_k| <= %.4e m)",
+                      u.position[0], u.position[1], u.position[2], reach);
+        check(inside, line);
+    }
     std::snprintf(line, sizeof line, "mapped force against the face total, worst relative defect %.3e (limit 1e-12)",
                   worst_defect);
     check(worst_defect < 1e-12, line);

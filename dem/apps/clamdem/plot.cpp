@@ -1,8 +1,10 @@
-// clamdem plot TABLE --x COLUMN --y COLUMN...: an x-y plot (SVG) of columns
-// of a table, for the results that no command plots itself (the OpenFOAM
-// postProcessing files, a sweep's CSV).
+// clamdem plot TABLE... --x COLUMN --y COLUMN...: an x-y plot (SVG) of
+// columns of one or more tables, for the results that no command plots
+// itself (the OpenFOAM postProcessing files, a sweep's CSV) and to lay runs
+// over each other (two drops' force.csv). Each --y is drawn from every
+// TABLE; with several tables its legend entry names the table.
 //
-// TABLE is either
+// A TABLE is either
 //   - a CSV file: a header row of column names, then comma-separated numbers
 //     (series.csv, force.csv, sweep.csv), or
 //   - a whitespace-separated table whose column names are the last comment
@@ -132,18 +134,22 @@ std::vector<double> column(const Table& t, const fs::path& file, const std::stri
 int cmd_plot(int argc, char** argv)
 {
     const char* usage =
-        "usage: clamdem plot TABLE --x COLUMN --y COLUMN [--label TEXT] [--y COLUMN [--label TEXT]]...\n"
+        "usage: clamdem plot TABLE [TABLE...] --x COLUMN --y COLUMN [--label TEXT] [--y COLUMN [--label TEXT]]...\n"
         "                    [--output FILE.svg] [--title TEXT] [--xlabel TEXT] [--ylabel TEXT]\n"
-        "                    [--xscale F] [--yscale F] [--log-y] [--markers] [--hline Y[=LABEL]]...\n"
+        "                    [--xscale F] [--yscale F] [--log-x] [--log-y] [--markers] [--hline Y[=LABEL]]...\n"
         "  An x-y plot (SVG) of columns of TABLE: a CSV file with a header row, or a\n"
         "  whitespace-separated table named by its last '#' comment line (OpenFOAM's\n"
         "  postProcessing .dat files). COLUMN: a column name, or |A,B,C| for the magnitude\n"
         "  sqrt(A^2 + B^2 + C^2). --label names the --y before it in the legend (default: the\n"
-        "  column). --xscale/--yscale multiply the values (e.g. 1e3 for s -> ms). Default\n"
-        "  output: TABLE with the extension .svg. Example:\n"
+        "  column). Every --y is drawn from every TABLE; with several tables the legend\n"
+        "  entry is 'LABEL (TABLE)'. --xscale/--yscale multiply the values (e.g. 1e3 for\n"
+        "  s -> ms); --log-x/--log-y need values > 0. Default output: the first TABLE with\n"
+        "  the extension .svg. Examples:\n"
         "    clamdem plot postProcessing/demCoupling/0/clamLoads.dat --x Time --xscale 1e3 \\\n"
-        "        --xlabel 'time (ms)' --y '|Fx,Fy,Fz|' --label '|F|' --y Fz --ylabel 'force (N)'\n";
-    fs::path file, output;
+        "        --xlabel 'time (ms)' --y '|Fx,Fy,Fz|' --label '|F|' --y Fz --ylabel 'force (N)'\n"
+        "    clamdem plot drop_95/force.csv drop_135/force.csv --x time_s --y plate_force_N --output drops.svg\n";
+    std::vector<fs::path> files;
+    fs::path output;
     std::string x;
     std::vector<std::pair<std::string, std::string>> ys;  // column, label
     std::vector<std::pair<double, std::string>> hlines;
@@ -175,6 +181,8 @@ int cmd_plot(int argc, char** argv)
             xscale = number_option("plot", "--xscale", option_value("plot", argc, argv, i), -1e30, 1e30);
         } else if (a == "--yscale") {
             yscale = number_option("plot", "--yscale", option_value("plot", argc, argv, i), -1e30, 1e30);
+        } else if (a == "--log-x") {
+            fig.x_axis.log = true;
         } else if (a == "--log-y") {
             fig.y_axis.log = true;
         } else if (a == "--markers") {
@@ -184,39 +192,49 @@ int cmd_plot(int argc, char** argv)
             const auto eq = v.find('=');
             hlines.emplace_back(number_option("plot", "--hline", v.substr(0, eq).c_str(), -1e300, 1e300),
                                 eq == std::string::npos ? "" : v.substr(eq + 1));
-        } else if (!a.empty() && a[0] != '-' && file.empty()) {
-            file = a;
+        } else if (!a.empty() && a[0] != '-') {
+            files.emplace_back(a);
         } else {
             throw UsageError("clamdem plot: unexpected argument '" + a + "' (see --help)");
         }
     }
-    if (file.empty()) throw UsageError("clamdem plot: give the table file (see --help)");
+    if (files.empty()) throw UsageError("clamdem plot: give the table file (see --help)");
     if (x.empty() || ys.empty()) throw UsageError("clamdem plot: give --x COLUMN and at least one --y COLUMN (see --help)");
-    if (output.empty()) output = fs::path(file).replace_extension(".svg");
+    if (output.empty()) output = fs::path(files[0]).replace_extension(".svg");
 
-    const Table t = read_table(file);
-    std::vector<double> xv = column(t, file, x);
-    for (double& v : xv) v *= xscale;
-    if (fig.x_axis.label.empty()) fig.x_axis.label = x;
-    for (const auto& [spec, label] : ys) {
-        dem::plot::Series s;
-        s.label = label.empty() ? spec : label;
-        s.x = xv;
-        s.y = column(t, file, spec);
-        for (double& v : s.y) v *= yscale;
-        s.style = markers ? dem::plot::Style::line_markers : dem::plot::Style::line;
-        fig.series.push_back(std::move(s));
+    std::size_t points = 0;
+    for (const fs::path& file : files) {
+        const Table t = read_table(file);
+        std::vector<double> xv = column(t, file, x);
+        for (double& v : xv) v *= xscale;
+        points += xv.size();
+        for (const auto& [spec, label] : ys) {
+            dem::plot::Series s;
+            s.label = label.empty() ? spec : label;
+            if (files.size() > 1) s.label += " (" + file.string() + ")";
+            s.x = xv;
+            s.y = column(t, file, spec);
+            for (double& v : s.y) v *= yscale;
+            s.style = markers ? dem::plot::Style::line_markers : dem::plot::Style::line;
+            fig.series.push_back(std::move(s));
+        }
     }
+    if (fig.x_axis.label.empty()) fig.x_axis.label = x;
     if (fig.y_axis.label.empty() && ys.size() == 1) fig.y_axis.label = ys[0].second.empty() ? ys[0].first : ys[0].second;
     for (const auto& [y, label] : hlines) fig.ref_lines.push_back(dem::plot::RefLine::horizontal(y, label));
-    if (fig.title.empty()) fig.title = file.filename().string();
+    if (fig.title.empty()) {
+        for (const fs::path& file : files) fig.title += (fig.title.empty() ? "" : ", ") + file.filename().string();
+        if (files.size() > 3) fig.title = std::to_string(files.size()) + " tables";
+    }
     try {
         dem::plot::write_svg(output, fig);
     } catch (const dem::plot::PlotError& e) {
-        throw dem::InputError(file.string() + ": " + e.what());
+        std::string names;
+        for (const fs::path& file : files) names += (names.empty() ? "" : ", ") + file.string();
+        throw dem::InputError(names + ": " + e.what());
     }
-    std::cout << "clamdem plot: " << output.string() << " (" << fig.series.size() << " series, " << xv.size()
-              << " points each)\n";
+    std::cout << "clamdem plot: " << output.string() << " (" << fig.series.size() << " series from " << files.size()
+              << (files.size() == 1 ? " table, " : " tables, ") << points << " rows)\n";
     return exit_done;
 }
 

@@ -70,6 +70,32 @@ TEST_CASE("clamdem plot: columns of an OpenFOAM .dat table and of a CSV file, as
     REQUIRE(plot(dir, "sweep.csv --x P_MPa --y peak_F_N --markers --output peak.svg") == 0);
     CHECK(count(slurp(dir / "peak.svg"), "class=\"marker\"") == 3);
 
+    // Two tables laid over each other, a log x axis: each --y from each
+    // table, the legend naming the table; the figure as built here.
+    std::ofstream(dir / "sweep2.csv") << "P_MPa,peak_F_N\n5,1.2\n30,9.0\n";
+    REQUIRE(plot(dir, "sweep.csv sweep2.csv --x P_MPa --y peak_F_N --label F --log-x --output both.svg") == 0);
+    {
+        dem::plot::Figure g;
+        g.title = "sweep.csv, sweep2.csv";
+        g.x_axis.label = "P_MPa";
+        g.x_axis.log = true;
+        g.y_axis.label = "F";
+        dem::plot::Series p1, p2;
+        p1.label = "F (sweep.csv)";
+        p1.x = {5, 10, 20};
+        p1.y = {1.5, 3.1, 6.4};
+        p2.label = "F (sweep2.csv)";
+        p2.x = {5, 30};
+        p2.y = {1.2, 9.0};
+        g.series = {p1, p2};
+        CHECK(slurp(dir / "both.svg") == dem::plot::render_svg(g));
+    }
+    CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("both.svg (2 series from 2 tables, 5 rows)"));
+    // A log axis refuses a value <= 0, naming the tables.
+    std::ofstream(dir / "zero.csv") << "P_MPa,peak_F_N\n0,1\n";
+    CHECK(plot(dir, "sweep.csv zero.csv --x P_MPa --y peak_F_N --log-x --output z.svg") == 3);
+    CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("sweep.csv, zero.csv: "));
+
     // Errors: the file and line, or the valid columns (exit 3); a bad command line (exit 2).
     CHECK(plot(dir, "loads.dat --x Time --y Fw") == 3);
     CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("loads.dat: no column 'Fw'; columns: Time, Fx, Fy, Fz"));

@@ -56,6 +56,7 @@ struct DemBridge::Impl {
     // Scratch of the per-fluid-step calls (assign, accumulate, apply), sized
     // once: no allocation in the coupling loop.
     mutable std::vector<double> xs;  // surface positions, 3 per particle
+    mutable std::vector<std::size_t> util_at;  // bond_utilisation(): the bond of each type's maximum
     std::vector<double> F, T;        // mapped particle loads
 
     /// The surface particles' positions, into `xs`.
@@ -373,34 +374,38 @@ void DemBridge::holder_reaction(double* force, double* moment) const
     }
 }
 
-std::vector<BondUtilisation> DemBridge::bond_utilisation() const
+void DemBridge::bond_utilisation(std::vector<BondUtilisation>& u) const
 {
     const Impl& m = *impl_;
     const dem::BondStore& b = m.sim.bonds;
     const dem::ParticleStore& p = m.sim.particles;
-    std::vector<BondUtilisation> u(m.sim.bond_types.size());
-    const auto broken = m.sim.broken_by_type();
-    for (std::size_t t = 0; t < u.size(); ++t) {
-        u[t].type = m.sim.bond_types[t].name;
-        u[t].broken = t < broken.size() ? broken[t] : 0;
+    const std::size_t nt = m.sim.bond_types.size();
+    u.resize(nt);  // sized by the first call (the number of types is fixed)
+    m.util_at.assign(nt, b.size());
+    for (std::size_t t = 0; t < nt; ++t) {
+        u[t].type = m.sim.bond_types[t].name;  // the same text: no reallocation
+        u[t].utilisation = 0;
+        u[t].broken = 0;
+        for (double& c : u[t].position) c = 0;
+        u[t].region = -1;
     }
-    std::vector<std::size_t> at(u.size(), b.size());
+    std::vector<std::size_t>& at = m.util_at;
     for (std::size_t k = 0; k < b.size(); ++k) {
-        if (b.broken[k]) continue;
         const int t = b.type[k];
-        if (at[t] == b.size() || b.utilisation[k] > u[t].utilisation) {
+        if (b.broken[k]) {
+            ++u[t].broken;
+        } else if (at[t] == b.size() || b.utilisation[k] > u[t].utilisation) {
             u[t].utilisation = b.utilisation[k];
             at[t] = k;
         }
     }
-    for (std::size_t t = 0; t < u.size(); ++t) {
+    for (std::size_t t = 0; t < nt; ++t) {
         if (at[t] == b.size()) continue;
         const Index i = b.a[at[t]], j = b.b[at[t]];
         const Vec3 c = 0.5 * (p.x[i] + p.x[j]);
         for (int k = 0; k < 3; ++k) u[t].position[k] = c[k];
         u[t].region = p.region[i] >= 0 ? p.region[i] : p.region[j];
     }
-    return u;
 }
 
 std::size_t DemBridge::broken_bonds() const { return impl_->sim.break_events().size(); }

@@ -130,8 +130,10 @@ public:
     /// Force and moment (about the centre) that the holder exerts on the clam
     /// in the last step, N and N m.
     void holder_reaction(double* force, double* moment) const;
-    /// Per bond type: max utilisation of the intact bonds, where, and broken count.
-    std::vector<BondUtilisation> bond_utilisation() const;
+    /// Per bond type (in the case's order): max utilisation of the intact
+    /// bonds, where, and the broken count, into `u` (resized to the number of
+    /// types; no allocation once it has that size).
+    void bond_utilisation(std::vector<BondUtilisation>& u) const;
     std::size_t broken_bonds() const;
 
     /// Opens the ParaView series particles.pvd and bonds.pvd in `dir`; with

@@ -447,8 +447,8 @@ void Foam::demCoupling::writeHistory()
     const vector holderF(hf[0], hf[1], hf[2]);
     const vector holderM(hm[0], hm[1], hm[2]);
 
-    const std::vector<clamfoam::BondUtilisation> util =
-        dem_->bond_utilisation();
+    dem_->bond_utilisation(util_);
+    const std::vector<clamfoam::BondUtilisation>& util = util_;
 
     const vector F(L.force());
     if (mag(F) > peakForce_)
@@ -562,6 +562,7 @@ Foam::demCoupling::demCoupling(const fvMesh& mesh)
     bondsFile_(),
     peakForce_(0),
     peakForceTime_(0),
+    util_(),
     peakUtil_(),
     peakUtilTime_(),
     peakUtilAt_(),

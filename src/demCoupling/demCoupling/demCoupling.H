@@ -194,6 +194,9 @@ class demCoupling
         scalar peakForce_;
         scalar peakForceTime_;
 
+        //- Utilisation per bond type at the last step (sized once)
+        std::vector<clamfoam::BondUtilisation> util_;
+
         //- Peak utilisation per bond type, its time and where
         List<scalar> peakUtil_;
         List<scalar> peakUtilTime_;
