@@ -8,6 +8,8 @@
 #   - ParaView series and checkpoint written;
 #   - a run restarted twice from one checkpoint ends with the uninterrupted
 #     run's series.csv, checkpoint and peak plate force;
+#   - a restart is refused (exit 3) from a checkpoint of another case (the
+#     flesh radius changed) and with an end before the checkpoint's time;
 #   - `clamdem run --check`: the allowed step (0.5 x the rotational bond
 #     limit) and exit 3 for a step above it.
 cd "${0%/*}" || exit 1
@@ -71,6 +73,19 @@ cmp -s "$run/quick/series.csv" "$r/series.csv" && echo "ok   restarted twice: se
     || { echo "FAIL restarted series.csv differs from the uninterrupted run's"; fail=1; }
 cmp -s "$run/quick/checkpoint.bin" "$r/checkpoint.bin" && echo "ok   restarted twice: the final checkpoint is the uninterrupted run's" \
     || { echo "FAIL restarted checkpoint differs"; fail=1; }
+# A restart belongs to its case: flesh of r 0.5 mm is refused, naming the
+# particle and both radii, and so is an end before the checkpoint's time.
+sed 's/material: flesh, radius: 0.4e-3/material: flesh, radius: 0.5e-3/' "$run/case.yaml" > "$run/case_flesh5.yaml"
+clamdem run "$run/case_flesh5.yaml" --end 5.0e-5 --output "$run/other" --restart "$run/ck25.bin" > "$run/log.other" 2>&1
+rc=$?
+[ "$rc" -eq 3 ] && grep -q "ck25.bin: written for another case: particle [0-9]* has radius 0.0004 m in the checkpoint and 0.0005 m in the case" "$run/log.other" \
+    && echo "ok   a restart with flesh of r 0.5 mm is refused (exit 3, naming both radii)" \
+    || { cat "$run/log.other"; echo "FAIL a restart of another case: exit $rc"; fail=1; }
+clamdem run "$run/case.yaml" --end 1.0e-5 --output "$run/early" --restart "$run/ck25.bin" > "$run/log.early" 2>&1
+rc=$?
+[ "$rc" -eq 3 ] && grep -q -- "--end: 1e-05 s is not after the checkpoint's time 2.5e-05 s" "$run/log.early" \
+    && echo "ok   a restart that ends before the checkpoint is refused (exit 3)" \
+    || { cat "$run/log.early"; echo "FAIL a restart ending before its checkpoint: exit $rc"; fail=1; }
 check restarted_peak_wall_force_N "$(num "$r/summary.json" peak_wall_force_N)" "$(num "$s" peak_wall_force_N)" 0
 check restarted_peak_time_s "$(num "$r/summary.json" peak_wall_force_time_s)" "$(num "$s" peak_wall_force_time_s)" 0
 exit $fail

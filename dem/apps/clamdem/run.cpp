@@ -21,6 +21,7 @@
 #include <cstring>
 #include <iostream>
 #include <omp.h>
+#include <sstream>
 
 namespace clamdem {
 
@@ -101,7 +102,16 @@ int cmd_run(int argc, char** argv)
     if (check) return check_time_step(sim);
     const auto wall0 = std::chrono::steady_clock::now();
     sim.initialise();
-    if (!restart.empty()) sim.read_checkpoint(restart);
+    if (!restart.empty()) {
+        sim.read_checkpoint(restart);
+        if (!(rs.end_time > sim.time() + 0.5 * sim.settings.time_step)) {
+            std::ostringstream m;
+            m << (end_override > 0 ? std::string("--end") : case_file.string() + ": time.end") << ": " << rs.end_time
+              << " s is not after the checkpoint's time " << sim.time() << " s (" << restart.string()
+              << "): nothing to run; give a later end";
+            throw InputError(m.str());
+        }
+    }
     const auto dir = rs.output_dir;
     {
         std::error_code ec;

@@ -4,7 +4,8 @@
 // What is stored: time, step, the particle state (with the body tags),
 // every bond with its history, the contact pairs in touch with their
 // histories (keyed by global ids), the plane and mesh contact histories, the energy accounts, the
-// break events, and in trailing blocks the dissipation tally and the wall peaks.
+// break events, and in trailing blocks the dissipation tally, the wall peaks
+// and the case the state belongs to (CASE, below).
 // The neighbour lists are rebuilt on restart; since forces are
 // gathered in global-id order and only touching pairs contribute, the
 // continued run is bit-identical to an uninterrupted one (same thread count
@@ -14,6 +15,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -37,6 +39,11 @@ struct Out {
     {
         put<std::uint64_t>(a.size());
         for (const auto& v : a) vec(v);
+    }
+    void str(const std::string& t)
+    {
+        put<std::uint64_t>(t.size());
+        s.write(t.data(), static_cast<std::streamsize>(t.size()));
     }
 };
 
@@ -70,9 +77,136 @@ struct In {
         a.resize(n);
         for (auto& v : a) v = vec();
     }
+    std::string str()
+    {
+        const auto n = get<std::uint64_t>();
+        if (n > (1u << 20)) throw InputError(file + ": checkpoint is truncated or corrupt");
+        std::string t(n, '\0');
+        if (n && !s.read(t.data(), static_cast<std::streamsize>(n)))
+            throw InputError(file + ": checkpoint is truncated or corrupt");
+        return t;
+    }
 };
 
 constexpr std::size_t any = static_cast<std::size_t>(-1);
+
+// The case a checkpoint belongs to (trailing block CASE). The particles'
+// fixed properties are compared on restart and a difference is refused: the
+// stored state is of those particles. The physical parameters are compared
+// and a difference is reported (a warning on stderr) but allowed: a change
+// made on purpose at a restart continues with the case's values.
+struct ParticleProperty {
+    const char* name;
+    const char* unit;
+    const std::vector<double>& (*values)(const ParticleStore&);
+};
+const ParticleProperty particle_properties[] = {
+    {"radius", "m", [](const ParticleStore& p) -> const std::vector<double>& { return p.radius; }},
+    {"contact radius", "m", [](const ParticleStore& p) -> const std::vector<double>& { return p.contact_radius; }},
+    {"mass", "kg", [](const ParticleStore& p) -> const std::vector<double>& { return p.mass; }},
+    {"moment of inertia", "kg m^2", [](const ParticleStore& p) -> const std::vector<double>& { return p.inertia; }},
+};
+
+std::vector<std::pair<std::string, double>> case_parameters(const MaterialTable& mt, const std::vector<BondType>& bt,
+                                                            const Vec3& gravity)
+{
+    std::vector<std::pair<std::string, double>> c;
+    for (int m = 0; m < mt.size(); ++m) {
+        const std::string k = "materials." + mt[m].name + ".";
+        c.emplace_back(k + "density", mt[m].density);
+        c.emplace_back(k + "shear_modulus", mt[m].shear_modulus);
+        c.emplace_back(k + "poisson_ratio", mt[m].poisson_ratio);
+    }
+    for (int a = 0; a < mt.size(); ++a)
+        for (int b = a; b < mt.size(); ++b) {
+            if (!mt.has_interaction(a, b)) continue;
+            const Interaction& in = mt.interaction(a, b);
+            const std::string k = "interactions.[" + mt[a].name + ", " + mt[b].name + "].";
+            c.emplace_back(k + "restitution", in.restitution);
+            c.emplace_back(k + "static_friction", in.static_friction);
+            c.emplace_back(k + "rolling_friction", in.rolling_friction);
+        }
+    for (const BondType& t : bt) {
+        const std::string k = "bonds." + t.name + ".";
+        c.emplace_back(k + "normal_stiffness", t.normal_stiffness);
+        c.emplace_back(k + "shear_stiffness", t.shear_stiffness);
+        c.emplace_back(k + "normal_strength", t.normal_strength);
+        c.emplace_back(k + "shear_strength", t.shear_strength);
+        c.emplace_back(k + "radius_factor", t.radius_factor);
+        c.emplace_back(k + "damping_ratio", t.damping_ratio);
+        c.emplace_back(k + "strength_weibull_modulus", t.strength_weibull_modulus);
+        c.emplace_back(k + "rate_coefficient", t.rate_coefficient);
+        c.emplace_back(k + "reference_rate", t.reference_rate);
+    }
+    for (int k = 0; k < 3; ++k) c.emplace_back("gravity[" + std::to_string(k) + "]", gravity[k]);
+    return c;
+}
+
+// Compares the CASE block (at `in`) with the case of `sim` (n particles):
+// throws InputError on a particle property that differs, warns of parameters.
+void check_case(In& in, const Simulation& sim, std::size_t n)
+{
+    const ParticleStore& p = sim.particles;
+    const MaterialTable& materials = sim.materials;
+    const std::string restore = "; a restart continues the case that wrote the checkpoint: restore that case, or "
+                                "run from the start";
+    const auto nm = in.get<std::uint64_t>();
+    if (nm > (1u << 20)) throw InputError(in.file + ": checkpoint is truncated or corrupt");
+    std::vector<std::string> names(nm);
+    for (auto& t : names) t = in.str();
+    std::vector<int> mat;
+    in.arr(mat, n, "materials");
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::string was = mat[i] >= 0 && static_cast<std::size_t>(mat[i]) < names.size() ? names[mat[i]] : "?";
+        if (was != materials[p.material[i]].name)
+            throw InputError(in.file + ": written for another case: particle " + std::to_string(p.id[i]) + " is of material '"
+                             + was + "' in the checkpoint and '" + materials[p.material[i]].name + "' in the case"
+                             + restore);
+    }
+    std::vector<double> was;
+    for (const ParticleProperty& q : particle_properties) {
+        in.arr(was, n, q.name);
+        const std::vector<double>& now = q.values(p);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (was[i] == now[i]) continue;
+            std::ostringstream m;
+            m.precision(10);
+            m << in.file << ": written for another case: particle " << p.id[i] << " has " << q.name << " " << was[i]
+              << " " << q.unit << " in the checkpoint and " << now[i] << " " << q.unit << " in the case" << restore;
+            throw InputError(m.str());
+        }
+    }
+    std::map<std::string, double> stored;
+    const auto np = in.get<std::uint64_t>();
+    if (np > (1u << 24)) throw InputError(in.file + ": checkpoint is truncated or corrupt");
+    for (std::uint64_t k = 0; k < np; ++k) {
+        std::string key = in.str();
+        stored[key] = in.get<double>();
+    }
+    std::vector<std::string> changes;
+    for (const auto& [key, v] : case_parameters(materials, sim.bond_types, sim.settings.gravity)) {
+        const auto it = stored.find(key);
+        if (it != stored.end() && it->second == v) {
+            stored.erase(it);
+            continue;
+        }
+        std::ostringstream m;
+        m.precision(10);
+        if (it == stored.end()) {
+            m << key << " = " << v << " is new (not in the checkpoint)";
+        } else {
+            m << key << " = " << it->second << " in the checkpoint, " << v << " in the case";
+            stored.erase(it);
+        }
+        changes.push_back(m.str());
+    }
+    for (const auto& [key, v] : stored) changes.push_back(key + " (in the checkpoint) is not in the case");
+    const std::size_t shown = 8;
+    for (std::size_t k = 0; k < changes.size() && k < shown; ++k)
+        std::cerr << "warning: " << in.file << ": " << changes[k] << "; the run continues with the case's values\n";
+    if (changes.size() > shown)
+        std::cerr << "warning: " << in.file << ": and " << changes.size() - shown << " more parameters differ\n";
+}
 
 }  // namespace
 
@@ -164,6 +298,18 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const
         o.put(P.magnitude);
         o.vec(P.force);
         o.put(P.time);
+    }
+    // Optional trailing block (older files end before it): the case.
+    o.s.write("CASE.", 5);
+    o.put<std::uint64_t>(static_cast<std::uint64_t>(materials.size()));
+    for (int m = 0; m < materials.size(); ++m) o.str(materials[m].name);
+    o.arr(p.material);
+    for (const ParticleProperty& q : particle_properties) o.arr(q.values(p));
+    const auto params = case_parameters(materials, bond_types, settings.gravity);
+    o.put<std::uint64_t>(params.size());
+    for (const auto& [k, v] : params) {
+        o.str(k);
+        o.put(v);
     }
     io::write_file_atomic(file, o.s.str());
 }
@@ -322,6 +468,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
             P.time = in.get<double>();
         }
     }
+    if (in.s.read(tag, 5) && std::memcmp(tag, "CASE.", 5) == 0) check_case(in, *this, n);
 }
 
 }  // namespace dem

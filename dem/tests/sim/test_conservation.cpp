@@ -468,6 +468,62 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     std::filesystem::remove(file);
 }
 
+TEST_CASE("A checkpoint belongs to its case: other particles are refused, other parameters named", "[sim]")
+{
+    auto make = [] {
+        Simulation s = gas(27, 0.5, 0.5, true, 9, true);
+        s.bond_types[0].normal_strength = s.bond_types[0].shear_strength = 5e5;
+        return s;
+    };
+    const auto file = std::filesystem::temp_directory_path() / "clamdem_test_checkpoint_case.bin";
+    Simulation full = make();
+    full.initialise();
+    for (int k = 0; k < 200; ++k) full.step();
+    full.write_checkpoint(file);
+    // What the restart prints on stderr.
+    auto restart = [&](Simulation& s) {
+        std::ostringstream err;
+        std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
+        try {
+            s.initialise();
+            s.read_checkpoint(file);
+        } catch (...) {
+            std::cerr.rdbuf(old);
+            throw;
+        }
+        std::cerr.rdbuf(old);
+        return err.str();
+    };
+    {   // the same case: no word
+        Simulation s = make();
+        CHECK(restart(s).empty());
+        CHECK(s.step_index() == 200);
+    }
+    {   // particle 14 a little larger: refused, naming it and both radii
+        Simulation s = make();
+        s.particles.radius[13] = 1.02e-3;
+        CHECK_THROWS_WITH(restart(s), Catch::Contains("written for another case: particle 14 has radius 0.001 m in the "
+                                                      "checkpoint and 0.00102 m in the case"));
+    }
+    {   // another density: the masses differ
+        Simulation s = make();
+        s.materials = MaterialTable{};
+        test::one_material(s, 2700, 1e8, 0.3, 0.5, 0.5, 0.0);
+        CHECK_THROWS_WITH(restart(s), Catch::Contains("particle 1 has mass"));
+    }
+    {   // a stronger bond: allowed, and named
+        Simulation s = make();
+        s.bond_types[0].normal_strength = 6e5;
+        s.settings.gravity = Vec3(0, 0, -9.81);
+        const std::string err = restart(s);
+        CHECK_THAT(err, Catch::Contains("bonds.m-m.normal_strength = 500000 in the checkpoint, 600000 in the case; the "
+                                        "run continues with the case's values"));
+        CHECK_THAT(err, Catch::Contains("gravity[2] = 0 in the checkpoint, -9.81 in the case"));
+        CHECK(s.step_index() == 200);
+    }
+    std::filesystem::remove(file);
+}
+
 TEST_CASE("The wall peaks are kept in a checkpoint", "[sim]")
 {
     // A sphere hits a plane and rebounds; the checkpoint comes after the
