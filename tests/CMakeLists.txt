@@ -50,6 +50,13 @@ add_test(NAME openfoam.channelRKE
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(openfoam.channelRKE PROPERTIES TIMEOUT 600)
 
+# The Allrun scripts' command lines: unknown options, --help, missing values
+# (nothing is run).
+add_test(NAME tutorials.allrunOptions
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/allrun_options.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(tutorials.allrunOptions PROPERTIES TIMEOUT 300)
+
 add_test(NAME clamdem.dualLayerSlabDrop.quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clamdem/slab_quick.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,10 +1,11 @@
 # Dual-layer bonded slab dropped onto stainless steel: the DEM engine's
-# demonstration until the clam builder exists. Shell particles (r 0.6 mm)
-# sandwich a flesh core (r 0.4 mm); shell-shell, shell-flesh and flesh-flesh
-# bonds carry the seed paper's calibrated values (Table 1; X1 3.64e11,
-# X3 1.48e13, X6 3.23e12, X7 8.35e6 with the fixed mid-levels X2 3e15,
-# X4 2.2e8, X5 4.55e12, X8 4.55e7). It hits the plate at the speed of a
-# 1.30 m fall, v = sqrt(2 g h) = 5.05 m/s. Units: SI.
+# demonstration on a plain case file (before the clam builder). Shell
+# particles (r 0.6 mm) sandwich a flesh core (r 0.4 mm); shell-shell,
+# shell-flesh and flesh-flesh bonds carry the seed paper's calibrated
+# values (Table 1; X1 3.64e11, X3 1.48e13, X6 3.23e12, X7 8.35e6 with
+# the fixed mid-levels X2 3e15, X4 2.2e8, X5 4.55e12, X8 4.55e7). It
+# hits the plate at the speed of a 1.30 m fall, v = sqrt(2 g h) =
+# 5.05 m/s. Units: SI.
 materials:
   shell:           {density: 2600, shear_modulus: 1.5e9, poisson_ratio: 0.28}
   flesh:           {density: 1050, shear_modulus: 2.0e4, poisson_ratio: 0.48}
