@@ -10,6 +10,7 @@
 #     run's series.csv, checkpoint and peak plate force;
 #   - a restart is refused (exit 3) from a checkpoint of another case (the
 #     flesh radius changed) and with an end before the checkpoint's time;
+#   - a shorter run into a used folder leaves only its own frames there;
 #   - `clamdem run --check`: the allowed step (0.5 x the rotational bond
 #     limit) and exit 3 for a step above it.
 cd "${0%/*}" || exit 1
@@ -88,4 +89,12 @@ rc=$?
     || { cat "$run/log.early"; echo "FAIL a restart ending before its checkpoint: exit $rc"; fail=1; }
 check restarted_peak_wall_force_N "$(num "$r/summary.json" peak_wall_force_N)" "$(num "$s" peak_wall_force_N)" 0
 check restarted_peak_time_s "$(num "$r/summary.json" peak_wall_force_time_s)" "$(num "$s" peak_wall_force_time_s)" 0
+# A shorter run into the tally run's folder: its frames only (none of the
+# earlier run's beside them), each in its .pvd series.
+clamdem run "$run/case.yaml" --end 1.0e-5 --output "$run/tally" > "$run/log.again" 2>&1 || { cat "$run/log.again"; echo "FAIL: the second run into tally/"; fail=1; }
+frames=$(find "$run/tally/vtk" -name 'particles_*.vtp' | wc -l)
+listed=$(grep -c '<DataSet' "$run/tally/particles.pvd")
+[ "$frames" -eq "$listed" ] && [ "$frames" -ge 2 ] \
+    && echo "ok   a second, shorter run into the same folder: $frames particle frames, all in particles.pvd" \
+    || { echo "FAIL a second run into the same folder: $frames particle frames, $listed in particles.pvd"; fail=1; }
 exit $fail

@@ -179,6 +179,7 @@ void build(dem::Simulation& sim, bool bonded, double dt)
         sim.settings.bond_formation_time = 0.0;
     }
     sim.settings.time_step = dt;
+    sim.settings.time_step_source = "--dt";  // the guard's message names the option
     sim.settings.gravity = dem::Vec3(0, 0, -9.81);
     sim.settings.skin = 0.0;  // engine default: 0.1 of the largest radius
     sim.settings.rolling_law = "none";

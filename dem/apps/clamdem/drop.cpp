@@ -289,19 +289,25 @@ int cmd_drop(int argc, char** argv)
         else throw UsageError(std::string("clamdem drop: unexpected argument '") + argv[i] + "' (see --help)");
     }
     if (file.empty()) throw UsageError("clamdem drop: give the drop YAML file (see --help)");
+    // The options first (exit 2 before the file is read).
+    const double height = height_s.empty() ? 0 : number_option("drop", "--height (m)", height_s.c_str(), 0.01, 10);
+    if (!orient_s.empty()) {
+        try {
+            experiments::drop_orientation(orient_s, 1);  // validates
+        } catch (const InputError& e) {
+            throw UsageError(std::string("clamdem drop: --orientation: ") + e.what() + " (see --help)");
+        }
+    }
+    const auto seed = seed_s.empty() ? 0 : static_cast<std::uint64_t>(whole_option("drop", "--seed", seed_s.c_str(), 0, max_seed));
     DropInput in = read_input(file);
     auto& s = in.s;
     if (!out_override.empty()) in.out_dir = out_override;
     // The command-line overrides, also into the resolved input (drop.yaml
     // then repeats the run).
     YAML::Node resolved = YAML::Load(in.resolved);
-    if (!height_s.empty()) resolved["height"] = s.height = number_option("drop", "--height (m)", height_s.c_str(), 0.01, 10);
-    if (!orient_s.empty()) {
-        experiments::drop_orientation(orient_s, 1);  // validates
-        resolved["orientation"] = s.orientation = orient_s;
-    }
-    if (!seed_s.empty())
-        resolved["seed"] = s.seed = static_cast<std::uint64_t>(whole_option("drop", "--seed", seed_s.c_str(), 0, max_seed));
+    if (!height_s.empty()) resolved["height"] = s.height = height;
+    if (!orient_s.empty()) resolved["orientation"] = s.orientation = orient_s;
+    if (!seed_s.empty()) resolved["seed"] = s.seed = seed;
     {
         YAML::Emitter em;
         em.SetDoublePrecision(17);
@@ -336,6 +342,7 @@ int cmd_drop(int argc, char** argv)
               << " bonds, h = " << s.height << " m (v0 = " << impact.speed << " m/s), "
               << s.orientation << ", dt = " << dt << " s (allowed " << tr.allowed << " s, " << tr.limiting << ")\n";
 
+    remove_frames(dir);  // an earlier run's frames (the .pvd series start afresh)
     io::PvdSeries pvd_p(dir / "particles.pvd"), pvd_b(dir / "bonds.pvd");
     int frame = 0;
     const long every_vtk = in.vtk_interval > 0 ? std::max(1L, std::lround(in.vtk_interval / dt)) : 0;

@@ -206,6 +206,7 @@ int cmd_drop_batch(int argc, char** argv)
     top.keys({"base", "heights", "specimens", "seed", "orientation", "scatter", "vtk_interval", "parallel",
               "threads_per_job", "timeout", "output", "cache"});
     const fs::path base_file = (dir / top.required("base").str()).lexically_normal();
+    if (!fs::is_regular_file(base_file)) top.child("base").fail("no such drop file: " + base_file.string());
     std::vector<double> heights;
     if (top.has("heights") && top.child("heights").is_sequence()) {
         const io::YamlNode hs = top.child("heights");

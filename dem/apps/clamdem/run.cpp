@@ -138,6 +138,7 @@ int cmd_run(int argc, char** argv)
     for (const auto& w : walls)
         for (const char* c : {"_Fx_N", "_Fy_N", "_Fz_N", "_Tx_Nm", "_Ty_Nm", "_Tz_Nm"}) cols.push_back(w + c);
     io::CsvSeries series(dir / "series.csv", cols, !restart.empty());
+    if (restart.empty()) remove_frames(dir);  // an earlier run's frames (a restart keeps its own)
     io::PvdSeries pvd_p(dir / "particles.pvd", !restart.empty()), pvd_b(dir / "bonds.pvd", !restart.empty());
     if (!restart.empty()) {  // the rows and frames after the checkpoint come again
         series.drop_after(sim.time());

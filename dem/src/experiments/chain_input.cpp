@@ -3,6 +3,8 @@
 
 #include "dem/io/yaml_node.hpp"
 
+#include <iostream>
+
 namespace dem::experiments {
 
 MeasurementChain read_chain(const io::YamlNode& m)
@@ -23,6 +25,14 @@ MeasurementChain read_chain(const io::YamlNode& m)
     G.sample_rate = g.get("sample_rate", G.sample_rate, 0, 1e8, true);
     G.phase = g.get("phase", G.phase, 0, 0.999999);
     G.averaging = static_cast<int>(g.get_int("averaging", G.averaging, 1, 100000));
+    // A filter that passes what the sampling cannot resolve: allowed (a
+    // gauge may alias), but rarely meant.
+    if (G.filter_order > 0 && G.cutoff >= 0.5 * G.sample_rate)
+        std::cerr << "warning: " << (g.has("cutoff") ? g.child("cutoff").where() : g.where()) << ": gauge.cutoff "
+                  << G.cutoff << " Hz is at or above the Nyquist frequency of gauge.sample_rate " << G.sample_rate
+                  << " Hz (" << 0.5 * G.sample_rate
+                  << " Hz): the samples alias and the peak hold can miss the peak; a gauge's anti-aliasing "
+                     "filter sits below it\n";
     return c;
 }
 

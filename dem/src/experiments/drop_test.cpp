@@ -81,6 +81,16 @@ bool merge_into_pair(YAML::Node list, const std::string& key, const YAML::Node& 
     return found;
 }
 
+// "A-B, C-D": the pairs of the entries of `list`, for messages.
+std::string pair_names(const YAML::Node& list)
+{
+    std::string names;
+    for (const auto& t : list)
+        if (t["pair"].IsSequence() && t["pair"].size() == 2)
+            names += (names.empty() ? "" : ", ") + t["pair"][0].as<std::string>() + "-" + t["pair"][1].as<std::string>();
+    return names.empty() ? "none" : names;
+}
+
 // Merges `over` into `base`: maps recursively; `bonds` entries named
 // "A-B" update the bond type with pair [A, B] (either order), and an
 // `interactions` map of "A-B" entries updates the interactions list.
@@ -91,7 +101,8 @@ void merge_physics(YAML::Node base, const YAML::Node& over, const std::string& p
         if (path == "bonds" && key != "formation_time" && key != "tension" && key != "scatter_seed" && key != "types") {
             if (key.find('-') == std::string::npos) throw InputError("physics override bonds." + key + ": expected a bond type name like shell-shell");
             if (!kv.second.IsMap()) throw InputError("physics override bonds." + key + ": expected a map of bond-type keys");
-            if (!merge_into_pair(base["types"], key, kv.second)) throw InputError("physics override bonds." + key + ": no such bond type in the model");
+            if (!merge_into_pair(base["types"], key, kv.second)) throw InputError("physics override bonds." + key + ": no such bond type in the model (its bond types: "
+                                 + pair_names(base["types"]) + ")");
             continue;
         }
         if (path.empty() && key == "interactions" && kv.second.IsMap()) {
@@ -101,7 +112,8 @@ void merge_physics(YAML::Node base, const YAML::Node& over, const std::string& p
                 if (pair.find('-') == std::string::npos) throw InputError(where + ": expected a material pair like shell-stainless_steel");
                 if (!e.second.IsMap()) throw InputError(where + ": expected a map of interaction keys (restitution, static_friction, rolling_friction)");
                 if (!merge_into_pair(base["interactions"], pair, e.second))
-                    throw InputError(where + ": the model has no interactions entry for this material pair");
+                    throw InputError(where + ": the model has no interactions entry for this material pair (its pairs: "
+                                     + pair_names(base["interactions"]) + ")");
             }
             continue;
         }

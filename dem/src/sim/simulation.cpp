@@ -327,8 +327,9 @@ void Simulation::check_time_step() const
     const std::string msg = key + " = " + fmt(dt) + " s exceeds the allowed " + fmt(r.allowed) + " s = "
                             + fmt(r.safety_factor) + " x the " + r.limiting + " " + fmt(lim.value)
                             + " s, set by " + lim.set_by;
-    if (!settings.allow_unsafe_time_step)
-        throw InputError(msg + "; reduce time.step or set time.allow_unsafe: true");
+    if (!settings.allow_unsafe_time_step)  // a command-line step (--dt) has no time.allow_unsafe beside it
+        throw InputError(msg + (key.rfind("--", 0) == 0 ? "; give a smaller " + key
+                                                        : "; reduce time.step or set time.allow_unsafe: true"));
     std::cerr << "warning: " << msg << " (allowed by time.allow_unsafe)\n";
 }
 

@@ -325,6 +325,7 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
     };
 
     std::size_t next = 0;
+    bool finished = false;  // a run ended since the last progress line
     while (next < pending.size() || !running.empty()) {
         while (next < pending.size() && static_cast<int>(running.size()) < opt.parallel) {
             const std::size_t i = pending[next++];
@@ -380,6 +381,12 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
             }
             running.push_back({i, pid, Clock::now()});
         }
+        // One line per finished run, after its successor has started (the
+        // running count is then the steady one, not the gap between).
+        if (finished) {
+            progress(running.size());
+            finished = false;
+        }
         // Poll the running children.
         bool any = false;
         for (std::size_t k = 0; k < running.size();) {
@@ -427,10 +434,11 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
                 }
             }
             running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-            progress(running.size() + 0);
+            finished = true;
         }
         if (!any && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
+    if (finished) progress(0);
     // Jobs sharing a key take the owner's result under their own name.
     for (std::size_t i = 0; i < jobs.size(); ++i) {
         const std::size_t o = first_of.at(results[i].key);

@@ -118,3 +118,17 @@ TEST_CASE("Drop test orientations are proper rotations; unknown ones are refused
     CHECK((experiments::drop_orientation("anterior", 0) * Vec3(-1, 0, 0) - Vec3(0, 0, -1)).norm() < 1e-12);
     CHECK_THROWS_WITH(experiments::drop_orientation("sideways", 0), Catch::Contains("flat") && Catch::Contains("random"));
 }
+
+TEST_CASE("A drop's physics override naming no bond type or pair of the model lists the model's", "[drop]")
+{
+    const auto dir = std::filesystem::temp_directory_path() / "clamdem_test_drop_override";
+    const auto& c = test::small_clam();
+    experiments::DropSettings s;
+    CHECK_THROWS_WITH(experiments::write_drop_case(c.model, s, "bonds:\n  shell-sheel: {normal_strength: 1.0e7}\n", 1e-12, dir),
+                      Catch::Contains("physics override bonds.shell-sheel: no such bond type in the model (its bond "
+                                      "types: ") && Catch::Contains("shell-shell"));
+    CHECK_THROWS_WITH(experiments::write_drop_case(c.model, s, "interactions:\n  shell-steel: {restitution: 0.3}\n", 1e-12, dir),
+                      Catch::Contains("interactions.shell-steel: the model has no interactions entry for this material "
+                                      "pair (its pairs: ") && Catch::Contains("shell-stainless_steel"));
+    std::filesystem::remove_all(dir);
+}

@@ -2,10 +2,13 @@
 // preservation, the Butterworth -3 dB point and the damped oscillator's
 // impulse response.
 #include "dem/experiments/measurement_chain.hpp"
+#include "dem/io/yaml_node.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <iostream>
+#include <sstream>
 
 using namespace dem::experiments;
 
@@ -77,4 +80,24 @@ TEST_CASE("Gauge sampling and peak hold; bad parameters are refused", "[measurem
     CHECK(m.peak_measured == Approx(0).margin(1e-12));
     c.gauge.phase = 1.5;
     CHECK_THROWS_WITH(apply_chain(c, 0, 1e-6, F), Catch::Contains("gauge.phase") && Catch::Contains("[0, 1)"));
+}
+
+TEST_CASE("A gauge filter at or above the sampling's Nyquist frequency is read with a warning", "[measurement]")
+{
+    // What read_chain prints on stderr for a `measurement` section.
+    auto read = [](const std::string& yaml, MeasurementChain& c) {
+        std::ostringstream err;
+        std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
+        c = read_chain(dem::io::YamlNode::parse(yaml, "drop.yaml"));
+        std::cerr.rdbuf(old);
+        return err.str();
+    };
+    MeasurementChain c;
+    CHECK(read("gauge: {filter_order: 2, cutoff: 100, sample_rate: 1000}\n", c).empty());
+    CHECK(c.gauge.cutoff == 100);
+    const std::string w = read("gauge: {filter_order: 2, cutoff: 900, sample_rate: 1000}\n", c);
+    CHECK_THAT(w, Catch::Contains("drop.yaml:1") && Catch::Contains("gauge.cutoff 900 Hz is at or above the Nyquist "
+                                                                     "frequency of gauge.sample_rate 1000 Hz (500 Hz)"));
+    CHECK(c.gauge.cutoff == 900);  // read as given
+    CHECK(read("gauge: {filter_order: 0, cutoff: 900, sample_rate: 1000}\n", c).empty());  // no filter: no word
 }

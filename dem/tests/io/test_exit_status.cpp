@@ -72,6 +72,8 @@ TEST_CASE("clamdem exit status: 0 done, 1 a failed run, 2 a bad command line, 3 
     CHECK(clamdem("drop") == 2);
     CHECK_THAT(log(), Catch::Contains("give the drop YAML file"));
     CHECK(clamdem("bench --threads x") == 2);
+    CHECK(clamdem("drop drop.yaml --orientation up") == 2);  // checked before the file is read
+    CHECK_THAT(log(), Catch::Contains("--orientation: ") && Catch::Contains("'up'"));
 
     // 3: a file's content (or a missing file).
     CHECK(clamdem("run \"" + (dir() / "missing.yaml").string() + "\"") == 3);
@@ -82,6 +84,12 @@ TEST_CASE("clamdem exit status: 0 done, 1 a failed run, 2 a bad command line, 3 
     std::ofstream(dir() / "big_step.yaml") << std::string(good_case).replace(std::string(good_case).find("1e-7"), 4, "1e-3");
     CHECK(clamdem("run \"" + (dir() / "big_step.yaml").string() + "\"") == 3);
     CHECK_THAT(log(), Catch::Contains("big_step.yaml:8: time.step") && Catch::Contains("exceeds the allowed"));
+    CHECK(clamdem("bench --case a --threads 1 --steps 1 --dt 1e-5") == 3);  // the benchmark's step: an option
+    CHECK_THAT(log(), Catch::Contains("--dt = 1e-05 s exceeds the allowed") && Catch::Contains("give a smaller --dt")
+                          && !Catch::Contains("allow_unsafe"));
+    std::ofstream(dir() / "batch.yaml") << "base: drop_qiuck.yaml\nheights: [0.95]\n";
+    CHECK(clamdem("drop-batch \"" + (dir() / "batch.yaml").string() + "\"") == 3);
+    CHECK_THAT(log(), Catch::Contains("batch.yaml:1: base: no such drop file: ") && Catch::Contains("drop_qiuck.yaml"));
 
     // 1: the run itself fails (its output folder cannot be made: a file is
     // in the way).

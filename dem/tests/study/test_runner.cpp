@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <sstream>
 
 using namespace dem::study;
@@ -81,6 +82,19 @@ TEST_CASE("Runner: results, failures with logs, cache keys", "[study][runner]")
     CHECK(slurp(count).size() == 3 * 4);  // "okN\n" three times: the duplicate did not run again
     const std::string p = prog.str();
     CHECK_THAT(p, Catch::Contains("[runs] 0/7 done") && Catch::Contains("3 failed") && Catch::Contains("elapsed"));
+    {   // Each line after a run has ended counts the runs going then: min(3, runs left).
+        std::istringstream lines(p);
+        int checked = 0;
+        for (std::string l; std::getline(lines, l);) {
+            int done = 0, total = 0, failed = 0, going = 0;
+            if (std::sscanf(l.c_str(), "[runs] %d/%d done, %d failed, %d running", &done, &total, &failed, &going) != 4
+                || done + failed == 0)
+                continue;
+            CHECK(going == std::min(3, total - done - failed));
+            ++checked;
+        }
+        CHECK(checked >= 1);
+    }
     CHECK_THAT(failure_report(res), Catch::Contains("3 of 8 runs failed") && Catch::Contains("run 'badjson' failed"));
 
     // Keys: the name does not matter, the input and the command do.

@@ -93,7 +93,8 @@ struct SimulationSettings {
     Vec3 gravity{0, 0, -9.81};       ///< m/s^2
     double time_step = 0;            ///< s
     /// Where time_step was read ("case.yaml:44: time.step", set by
-    /// io::load_case), for the time-step guard's messages; empty: "time.step".
+    /// io::load_case), for the time-step guard's messages; empty: "time.step";
+    /// a command-line option ("--dt") drops the time.allow_unsafe hint.
     std::string time_step_source;
     double safety_factor = 0.5;      ///< fraction of the critical step allowed
     bool allow_unsafe_time_step = false;
