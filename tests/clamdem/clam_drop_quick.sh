@@ -9,7 +9,9 @@
 #          m v0 (1 + e_eff) (2 %), v0 = sqrt(2 g h), a measured peak below
 #          the raw peak, result files written, .pvd times strictly
 #          increasing (also when the last step is a frame); a too-large time
-#          step is refused with the file, line and key.
+#          step is refused with the file, line and key; a physics override
+#          the case refuses names the override's line and the line of the
+#          generated case, which is kept (refused_case.yaml).
 cd "${0%/*}" || exit 1
 repo=$(cd ../.. && pwd -P)
 # shellcheck source=../../etc/bashrc
@@ -72,5 +74,17 @@ elif grep -q "drop_dt.yaml:$line: time.step = 1e-05 s exceeds the allowed" "$run
     echo "ok   a too-large time step is refused at drop_dt.yaml:$line: time.step"
 else
     cat "$run/log.drop_dt"; echo "FAIL the refusal does not name drop_dt.yaml:$line: time.step"; fail=1
+fi
+# A physics override out of range: refused at the drop file's `physics:` line
+# and at the line of the generated case, kept as refused_case.yaml.
+{ grep -v '^physics' "$run/drop.yaml"; echo "physics:"; echo "  bonds:"; echo "    shell-shell: {normal_strength: -5}"; } > "$run/drop_neg.yaml"
+clamdem drop "$run/drop_neg.yaml" --output "$run/neg" > "$run/log.drop_neg" 2>&1
+rc=$?
+kept=$(sed -n 's/.*is refused: \([^ ]*refused_case.yaml\):\([0-9]*\): .*/\1:\2/p' "$run/log.drop_neg")
+if [ "$rc" -eq 3 ] && grep -q "drop_neg.yaml:[0-9]*: physics: with this override" "$run/log.drop_neg" && [ -n "$kept" ] \
+    && sed -n "${kept##*:}p" "${kept%:*}" | grep -q "normal_strength: -5"; then
+    echo "ok   an override out of range is refused at drop_neg.yaml's physics and at ${kept#"$run"/}"
+else
+    cat "$run/log.drop_neg"; echo "FAIL the refused override (exit $rc, kept '$kept')"; fail=1
 fi
 exit $fail

@@ -240,20 +240,33 @@ DropInput read_input(const std::filesystem::path& file)
 // Loads the DEM case of the drop, made in the folder `scratch` (removed
 // after), into `sim` (not initialised). An error of the generated case (the
 // model's physics merged with the drop file's `physics`) names its own
-// lines, so it is given with the drop file's `physics` too.
+// lines, so it is given with the drop file's `physics` too, and the case is
+// kept as `kept` for those lines (removed when the case loads).
 void load_checked_case(const DropInput& in, const clam::ClamModel& model, double dt, const std::filesystem::path& scratch,
-                       Simulation& sim)
+                       const std::filesystem::path& kept, Simulation& sim)
 {
     struct Remove {
         std::filesystem::path p;
         ~Remove() { std::error_code ec; std::filesystem::remove_all(p, ec); }
     } remove_scratch{scratch};
+    std::filesystem::path made;
     try {
-        io::load_case(experiments::write_drop_case(model, in.s, in.physics_override, dt, scratch), sim);
+        made = experiments::write_drop_case(model, in.s, in.physics_override, dt, scratch);
+        io::load_case(made, sim);
+        std::error_code ec;
+        std::filesystem::remove(kept, ec);  // an earlier refusal's
     } catch (const InputError& e) {
         if (in.physics_where.empty()) throw;
+        std::string why = e.what();
+        if (!made.empty()) {  // the case's lines: in a file that stays
+            std::error_code ec;
+            std::filesystem::copy_file(made, kept, std::filesystem::copy_options::overwrite_existing, ec);
+            for (std::size_t at = why.find(made.string()); !ec && at != std::string::npos;
+                 at = why.find(made.string(), at + kept.string().size()))
+                why.replace(at, made.string().size(), kept.string());
+        }
         throw InputError(in.physics_where + ": with this override, the drop case of model " + in.model.string()
-                         + " is refused: " + e.what());
+                         + " is refused: " + why);
     }
 }
 
@@ -268,8 +281,9 @@ void check_drop_case(const std::string& yaml, const std::string& name, const std
 {
     const DropInput in = read_input(io::YamlNode::parse(yaml, name), base);
     Simulation sim;
-    load_checked_case(in, clam::read_model(in.model), 1e-12,
-                      std::filesystem::temp_directory_path() / ("clamdem_check_" + std::to_string(::getpid())), sim);
+    const std::string tag = "clamdem_check_" + std::to_string(::getpid());
+    load_checked_case(in, clam::read_model(in.model), 1e-12, std::filesystem::temp_directory_path() / tag,
+                      std::filesystem::temp_directory_path() / (tag + "_refused_case.yaml"), sim);
 }
 
 int cmd_drop(int argc, char** argv)
@@ -325,7 +339,7 @@ int cmd_drop(int argc, char** argv)
     const bool auto_dt = !(dt > 0);
     if (auto_dt) dt = 1e-12;
     Simulation sim;
-    load_checked_case(in, model, dt, dir / ".check", sim);
+    load_checked_case(in, model, dt, dir / ".check", dir / "refused_case.yaml", sim);
     if (!auto_dt) sim.settings.time_step_source = in.time_step_where;  // the step is the user's
     sim.initialise();
     const TimeStepReport tr = sim.time_step_report();
