@@ -143,8 +143,8 @@ int cmd_plot(int argc, char** argv)
         "  sqrt(A^2 + B^2 + C^2). --label names the --y before it in the legend (default: the\n"
         "  column). Every --y is drawn from every TABLE; with several tables the legend\n"
         "  entry is 'LABEL (TABLE)'. --xscale/--yscale multiply the values (e.g. 1e3 for\n"
-        "  s -> ms); --log-x/--log-y need values > 0. Default output: the first TABLE with\n"
-        "  the extension .svg. Examples:\n"
+        "  s -> ms); on --log-x/--log-y a point <= 0 is left out (a gap, counted in the\n"
+        "  output line). Default output: the first TABLE with the extension .svg. Examples:\n"
         "    clamdem plot postProcessing/demCoupling/0/clamLoads.dat --x Time --xscale 1e3 \\\n"
         "        --xlabel 'time (ms)' --y '|Fx,Fy,Fz|' --label '|F|' --y Fz --ylabel 'force (N)'\n"
         "    clamdem plot drop_95/force.csv drop_135/force.csv --x time_s --y plate_force_N --output drops.svg\n";
@@ -219,6 +219,15 @@ int cmd_plot(int argc, char** argv)
             fig.series.push_back(std::move(s));
         }
     }
+    // A log axis cannot show values <= 0: they become gaps (as nan does),
+    // and the count is said.
+    std::size_t dropped = 0;
+    for (auto& sr : fig.series)
+        for (std::size_t i = 0; i < sr.x.size(); ++i)
+            if ((fig.x_axis.log && sr.x[i] <= 0) || (fig.y_axis.log && sr.y[i] <= 0)) {
+                sr.x[i] = sr.y[i] = std::nan("");
+                ++dropped;
+            }
     if (fig.x_axis.label.empty()) fig.x_axis.label = x;
     if (fig.y_axis.label.empty() && ys.size() == 1) fig.y_axis.label = ys[0].second.empty() ? ys[0].first : ys[0].second;
     for (const auto& [y, label] : hlines) fig.ref_lines.push_back(dem::plot::RefLine::horizontal(y, label));
@@ -234,7 +243,9 @@ int cmd_plot(int argc, char** argv)
         throw dem::InputError(names + ": " + e.what());
     }
     std::cout << "clamdem plot: " << output.string() << " (" << fig.series.size() << " series from " << files.size()
-              << (files.size() == 1 ? " table, " : " tables, ") << points << " rows)\n";
+              << (files.size() == 1 ? " table, " : " tables, ") << points << " rows";
+    if (dropped) std::cout << "; " << dropped << (dropped == 1 ? " point" : " points") << " <= 0 left out of the log axis";
+    std::cout << ")\n";
     return exit_done;
 }
 

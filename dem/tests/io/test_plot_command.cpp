@@ -91,9 +91,13 @@ TEST_CASE("clamdem plot: columns of an OpenFOAM .dat table and of a CSV file, as
         CHECK(slurp(dir / "both.svg") == dem::plot::render_svg(g));
     }
     CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("both.svg (2 series from 2 tables, 5 rows)"));
-    // A log axis refuses a value <= 0, naming the tables.
-    std::ofstream(dir / "zero.csv") << "P_MPa,peak_F_N\n0,1\n";
-    CHECK(plot(dir, "sweep.csv zero.csv --x P_MPa --y peak_F_N --log-x --output z.svg") == 3);
+    // A log axis leaves a point <= 0 out (a gap), and says so; a reference
+    // line there is refused, naming the tables.
+    std::ofstream(dir / "zero.csv") << "P_MPa,peak_F_N\n0,1\n2,0\n4,2\n";
+    REQUIRE(plot(dir, "sweep.csv zero.csv --x P_MPa --y peak_F_N --log-x --log-y --output z.svg") == 0);
+    CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("2 points <= 0 left out of the log axis"));
+    CHECK(count(slurp(dir / "z.svg"), "class=\"series\"") == 2);
+    CHECK(plot(dir, "sweep.csv zero.csv --x P_MPa --y peak_F_N --log-y --hline 0 --output z.svg") == 3);
     CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("sweep.csv, zero.csv: "));
 
     // Errors: the file and line, or the valid columns (exit 3); a bad command line (exit 2).
