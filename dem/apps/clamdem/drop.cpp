@@ -241,7 +241,8 @@ DropInput read_input(const std::filesystem::path& file)
 // after), into `sim` (not initialised). An error of the generated case (the
 // model's physics merged with the drop file's `physics`) names its own
 // lines, so it is given with the drop file's `physics` too, and the case is
-// kept as `kept` for those lines (removed when the case loads).
+// kept as `kept` for those lines (removed when the case loads; empty: not
+// kept, the message then says the lines are the generated case's).
 void load_checked_case(const DropInput& in, const clam::ClamModel& model, double dt, const std::filesystem::path& scratch,
                        const std::filesystem::path& kept, Simulation& sim)
 {
@@ -258,12 +259,16 @@ void load_checked_case(const DropInput& in, const clam::ClamModel& model, double
     } catch (const InputError& e) {
         if (in.physics_where.empty()) throw;
         std::string why = e.what();
-        if (!made.empty()) {  // the case's lines: in a file that stays
+        if (!made.empty()) {  // the case's lines: in a file that stays, or said to be the generated case's
             std::error_code ec;
-            std::filesystem::copy_file(made, kept, std::filesystem::copy_options::overwrite_existing, ec);
-            for (std::size_t at = why.find(made.string()); !ec && at != std::string::npos;
-                 at = why.find(made.string(), at + kept.string().size()))
-                why.replace(at, made.string().size(), kept.string());
+            if (!kept.empty()) std::filesystem::copy_file(made, kept, std::filesystem::copy_options::overwrite_existing, ec);
+            // "case.yaml:17: key" -> "kept.yaml:17: key", or "the generated case ..., line 17: key".
+            const std::string from = made.string() + ":";
+            const std::string to = kept.empty() || ec ? std::string("the generated case (clamdem drop keeps it as "
+                                                                    "refused_case.yaml), line ")
+                                                      : kept.string() + ":";
+            for (std::size_t at = why.find(from); at != std::string::npos; at = why.find(from, at + to.size()))
+                why.replace(at, from.size(), to);
         }
         throw InputError(in.physics_where + ": with this override, the drop case of model " + in.model.string()
                          + " is refused: " + why);
@@ -281,9 +286,8 @@ void check_drop_case(const std::string& yaml, const std::string& name, const std
 {
     const DropInput in = read_input(io::YamlNode::parse(yaml, name), base);
     Simulation sim;
-    const std::string tag = "clamdem_check_" + std::to_string(::getpid());
-    load_checked_case(in, clam::read_model(in.model), 1e-12, std::filesystem::temp_directory_path() / tag,
-                      std::filesystem::temp_directory_path() / (tag + "_refused_case.yaml"), sim);
+    load_checked_case(in, clam::read_model(in.model), 1e-12,
+                      std::filesystem::temp_directory_path() / ("clamdem_check_" + std::to_string(::getpid())), {}, sim);
 }
 
 int cmd_drop(int argc, char** argv)

@@ -5,7 +5,7 @@
 // every bond with its history, the contact pairs in touch with their
 // histories (keyed by global ids), the plane and mesh contact histories, the energy accounts, the
 // break events, and in trailing blocks the dissipation tally, the wall peaks
-// and the case the state belongs to (CASE, below).
+// and the case the state belongs to (CASE, below, checked first on restart).
 // The neighbour lists are rebuilt on restart; since forces are
 // gathered in global-id order and only touching pairs contribute, the
 // continued run is bit-identical to an uninterrupted one (same thread count
@@ -90,11 +90,20 @@ struct In {
 
 constexpr std::size_t any = static_cast<std::size_t>(-1);
 
-// The case a checkpoint belongs to (trailing block CASE). The particles'
-// fixed properties are compared on restart and a difference is refused: the
-// stored state is of those particles. The physical parameters are compared
-// and a difference is reported (a warning on stderr) but allowed: a change
-// made on purpose at a restart continues with the case's values.
+// The case a checkpoint belongs to (the CASE block, trailing, found through
+// the footer: its offset and "CASEEND!"; files without it restart
+// unchecked). It is compared with the case before any state is read:
+//   - the particles (ids, materials by name, radius, contact radius, mass,
+//     inertia) and the bond types by position (the stored bonds refer to
+//     them by index): a difference is refused, since the stored state is of
+//     those particles and bonds;
+//   - the physical parameters (materials, interactions, bond types,
+//     gravity): a difference is named in a warning on stderr and allowed, a
+//     change made on purpose at a restart continuing with the case's values.
+// Pairs are named with their materials in alphabetical order, so that the
+// order of a `pair:` entry does not matter.
+constexpr char case_footer[8] = {'C', 'A', 'S', 'E', 'E', 'N', 'D', '!'};
+
 struct ParticleProperty {
     const char* name;
     const char* unit;
@@ -107,61 +116,119 @@ const ParticleProperty particle_properties[] = {
     {"moment of inertia", "kg m^2", [](const ParticleStore& p) -> const std::vector<double>& { return p.inertia; }},
 };
 
-std::vector<std::pair<std::string, double>> case_parameters(const MaterialTable& mt, const std::vector<BondType>& bt,
-                                                            const Vec3& gravity)
+std::string pair_key(const std::string& a, const std::string& b) { return a < b ? a + "-" + b : b + "-" + a; }
+
+std::string bond_key(const MaterialTable& mt, const BondType& t)
 {
-    std::vector<std::pair<std::string, double>> c;
+    const bool named = t.material_a >= 0 && t.material_a < mt.size() && t.material_b >= 0 && t.material_b < mt.size();
+    return named ? pair_key(mt[t.material_a].name, mt[t.material_b].name) : t.name;
+}
+
+struct CaseParameter {
+    std::string key;    // stored, order-free ("bonds.flesh-shell.normal_strength")
+    std::string label;  // in messages, as the case names it ("bonds.shell-flesh.normal_strength")
+    double value;
+};
+
+std::vector<CaseParameter> case_parameters(const Simulation& sim)
+{
+    const MaterialTable& mt = sim.materials;
+    std::vector<CaseParameter> c;
+    auto add = [&](const std::string& key, const std::string& label, const char* name, double v) {
+        c.push_back({key + "." + name, label + "." + name, v});
+    };
     for (int m = 0; m < mt.size(); ++m) {
-        const std::string k = "materials." + mt[m].name + ".";
-        c.emplace_back(k + "density", mt[m].density);
-        c.emplace_back(k + "shear_modulus", mt[m].shear_modulus);
-        c.emplace_back(k + "poisson_ratio", mt[m].poisson_ratio);
+        const std::string k = "materials." + mt[m].name;
+        add(k, k, "density", mt[m].density);
+        add(k, k, "shear_modulus", mt[m].shear_modulus);
+        add(k, k, "poisson_ratio", mt[m].poisson_ratio);
     }
     for (int a = 0; a < mt.size(); ++a)
         for (int b = a; b < mt.size(); ++b) {
             if (!mt.has_interaction(a, b)) continue;
             const Interaction& in = mt.interaction(a, b);
-            const std::string k = "interactions.[" + mt[a].name + ", " + mt[b].name + "].";
-            c.emplace_back(k + "restitution", in.restitution);
-            c.emplace_back(k + "static_friction", in.static_friction);
-            c.emplace_back(k + "rolling_friction", in.rolling_friction);
+            const std::string k = "interactions." + pair_key(mt[a].name, mt[b].name);
+            const std::string l = "interactions.[" + mt[a].name + ", " + mt[b].name + "]";
+            add(k, l, "restitution", in.restitution);
+            add(k, l, "static_friction", in.static_friction);
+            add(k, l, "rolling_friction", in.rolling_friction);
         }
-    for (const BondType& t : bt) {
-        const std::string k = "bonds." + t.name + ".";
-        c.emplace_back(k + "normal_stiffness", t.normal_stiffness);
-        c.emplace_back(k + "shear_stiffness", t.shear_stiffness);
-        c.emplace_back(k + "normal_strength", t.normal_strength);
-        c.emplace_back(k + "shear_strength", t.shear_strength);
-        c.emplace_back(k + "radius_factor", t.radius_factor);
-        c.emplace_back(k + "damping_ratio", t.damping_ratio);
-        c.emplace_back(k + "strength_weibull_modulus", t.strength_weibull_modulus);
-        c.emplace_back(k + "rate_coefficient", t.rate_coefficient);
-        c.emplace_back(k + "reference_rate", t.reference_rate);
+    for (const BondType& t : sim.bond_types) {
+        const std::string k = "bonds." + bond_key(mt, t), l = "bonds." + t.name;
+        add(k, l, "normal_stiffness", t.normal_stiffness);
+        add(k, l, "shear_stiffness", t.shear_stiffness);
+        add(k, l, "normal_strength", t.normal_strength);
+        add(k, l, "shear_strength", t.shear_strength);
+        add(k, l, "radius_factor", t.radius_factor);
+        add(k, l, "damping_ratio", t.damping_ratio);
+        add(k, l, "strength_weibull_modulus", t.strength_weibull_modulus);
+        add(k, l, "rate_coefficient", t.rate_coefficient);
+        add(k, l, "reference_rate", t.reference_rate);
     }
-    for (int k = 0; k < 3; ++k) c.emplace_back("gravity[" + std::to_string(k) + "]", gravity[k]);
+    for (int k = 0; k < 3; ++k) {
+        const std::string g = "gravity[" + std::to_string(k) + "]";
+        c.push_back({g, g, sim.settings.gravity[k]});
+    }
     return c;
 }
 
-// Compares the CASE block (at `in`) with the case of `sim` (n particles):
-// throws InputError on a particle property that differs, warns of parameters.
-void check_case(In& in, const Simulation& sim, std::size_t n)
+void write_case(Out& o, const Simulation& sim)
 {
+    const auto at = static_cast<std::uint64_t>(o.s.tellp());
+    const ParticleStore& p = sim.particles;
+    o.s.write("CASE.", 5);
+    o.arr(p.id);
+    o.put<std::uint64_t>(static_cast<std::uint64_t>(sim.materials.size()));
+    for (int m = 0; m < sim.materials.size(); ++m) o.str(sim.materials[m].name);
+    o.arr(p.material);
+    for (const ParticleProperty& q : particle_properties) o.arr(q.values(p));
+    o.put<std::uint64_t>(sim.bond_types.size());
+    for (const BondType& t : sim.bond_types) o.str(bond_key(sim.materials, t));
+    const auto params = case_parameters(sim);
+    o.put<std::uint64_t>(params.size());
+    for (const CaseParameter& c : params) {
+        o.str(c.key);
+        o.put(c.value);
+    }
+    o.put(at);
+    o.s.write(case_footer, 8);
+}
+
+// Compares the CASE block of the checkpoint `bytes` (if it has one) with the
+// case of `sim`: throws InputError on a particle or bond type that differs,
+// warns of parameters.
+void check_case(const std::string& bytes, const std::string& file, const Simulation& sim)
+{
+    const std::size_t tail = sizeof(std::uint64_t) + sizeof case_footer;
+    if (bytes.size() < tail || bytes.compare(bytes.size() - 8, 8, case_footer, 8) != 0) return;  // older file
+    std::uint64_t at = 0;
+    std::memcpy(&at, bytes.data() + bytes.size() - tail, sizeof at);
+    if (at >= bytes.size() - tail) throw InputError(file + ": checkpoint is truncated or corrupt");
+    In in{std::istringstream(bytes.substr(at, bytes.size() - tail - at)), file};
+    char tag[5];
+    if (!in.s.read(tag, 5) || std::memcmp(tag, "CASE.", 5) != 0) throw InputError(file + ": checkpoint is truncated or corrupt");
+
     const ParticleStore& p = sim.particles;
     const MaterialTable& materials = sim.materials;
+    const std::size_t n = p.size();
     const std::string restore = "; a restart continues the case that wrote the checkpoint: restore that case, or "
                                 "run from the start";
+    std::vector<Id> ids;
+    in.arr(ids, n, "particle count");
+    if (ids != p.id) throw InputError(file + ": checkpoint particle ids differ from the model's");
     const auto nm = in.get<std::uint64_t>();
-    if (nm > (1u << 20)) throw InputError(in.file + ": checkpoint is truncated or corrupt");
+    if (nm > (1u << 20)) throw InputError(file + ": checkpoint is truncated or corrupt");
     std::vector<std::string> names(nm);
     for (auto& t : names) t = in.str();
     std::vector<int> mat;
     in.arr(mat, n, "materials");
     for (std::size_t i = 0; i < n; ++i) {
-        const std::string was = mat[i] >= 0 && static_cast<std::size_t>(mat[i]) < names.size() ? names[mat[i]] : "?";
-        if (was != materials[p.material[i]].name)
-            throw InputError(in.file + ": written for another case: particle " + std::to_string(p.id[i]) + " is of material '"
-                             + was + "' in the checkpoint and '" + materials[p.material[i]].name + "' in the case"
-                             + restore);
+        if (mat[i] < 0 || static_cast<std::size_t>(mat[i]) >= names.size())
+            throw InputError(file + ": checkpoint is truncated or corrupt");
+        const std::string& now = materials[p.material[i]].name;
+        if (names[mat[i]] != now)
+            throw InputError(file + ": written for another case: particle " + std::to_string(p.id[i]) + " is of material '"
+                             + names[mat[i]] + "' in the checkpoint and '" + now + "' in the case" + restore);
     }
     std::vector<double> was;
     for (const ParticleProperty& q : particle_properties) {
@@ -171,41 +238,51 @@ void check_case(In& in, const Simulation& sim, std::size_t n)
             if (was[i] == now[i]) continue;
             std::ostringstream m;
             m.precision(10);
-            m << in.file << ": written for another case: particle " << p.id[i] << " has " << q.name << " " << was[i]
+            m << file << ": written for another case: particle " << p.id[i] << " has " << q.name << " " << was[i]
               << " " << q.unit << " in the checkpoint and " << now[i] << " " << q.unit << " in the case" << restore;
             throw InputError(m.str());
         }
     }
+    const auto nb = in.get<std::uint64_t>();
+    if (nb > (1u << 20)) throw InputError(file + ": checkpoint is truncated or corrupt");
+    for (std::uint64_t k = 0; k < nb; ++k) {
+        const std::string t = in.str();
+        const std::string now = k < sim.bond_types.size() ? bond_key(materials, sim.bond_types[k]) : "none";
+        if (t != now)
+            throw InputError(file + ": written for another case: bond type " + std::to_string(k + 1) + " is " + t
+                             + " in the checkpoint and " + now + " in the case (the stored bonds refer to their "
+                             "types by position)" + restore);
+    }
     std::map<std::string, double> stored;
     const auto np = in.get<std::uint64_t>();
-    if (np > (1u << 24)) throw InputError(in.file + ": checkpoint is truncated or corrupt");
+    if (np > (1u << 24)) throw InputError(file + ": checkpoint is truncated or corrupt");
     for (std::uint64_t k = 0; k < np; ++k) {
         std::string key = in.str();
         stored[key] = in.get<double>();
     }
     std::vector<std::string> changes;
-    for (const auto& [key, v] : case_parameters(materials, sim.bond_types, sim.settings.gravity)) {
-        const auto it = stored.find(key);
-        if (it != stored.end() && it->second == v) {
+    for (const CaseParameter& c : case_parameters(sim)) {
+        const auto it = stored.find(c.key);
+        if (it != stored.end() && it->second == c.value) {
             stored.erase(it);
             continue;
         }
         std::ostringstream m;
         m.precision(10);
         if (it == stored.end()) {
-            m << key << " = " << v << " is new (not in the checkpoint)";
+            m << c.label << " = " << c.value << " is new (not in the checkpoint)";
         } else {
-            m << key << " = " << it->second << " in the checkpoint, " << v << " in the case";
+            m << c.label << " = " << it->second << " in the checkpoint, " << c.value << " in the case";
             stored.erase(it);
         }
         changes.push_back(m.str());
     }
-    for (const auto& [key, v] : stored) changes.push_back(key + " (in the checkpoint) is not in the case");
+    for (const auto& kv : stored) changes.push_back(kv.first + " (in the checkpoint) is not in the case");
     const std::size_t shown = 8;
     for (std::size_t k = 0; k < changes.size() && k < shown; ++k)
-        std::cerr << "warning: " << in.file << ": " << changes[k] << "; the run continues with the case's values\n";
+        std::cerr << "warning: " << file << ": " << changes[k] << "; the run continues with the case's values\n";
     if (changes.size() > shown)
-        std::cerr << "warning: " << in.file << ": and " << changes.size() - shown << " more parameters differ\n";
+        std::cerr << "warning: " << file << ": and " << changes.size() - shown << " more parameters differ\n";
 }
 
 }  // namespace
@@ -300,17 +377,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const
         o.put(P.time);
     }
     // Optional trailing block (older files end before it): the case.
-    o.s.write("CASE.", 5);
-    o.put<std::uint64_t>(static_cast<std::uint64_t>(materials.size()));
-    for (int m = 0; m < materials.size(); ++m) o.str(materials[m].name);
-    o.arr(p.material);
-    for (const ParticleProperty& q : particle_properties) o.arr(q.values(p));
-    const auto params = case_parameters(materials, bond_types, settings.gravity);
-    o.put<std::uint64_t>(params.size());
-    for (const auto& [k, v] : params) {
-        o.str(k);
-        o.put(v);
-    }
+    write_case(o, *this);
     io::write_file_atomic(file, o.s.str());
 }
 
@@ -321,13 +388,15 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     if (!f) throw InputError(file.string() + ": cannot open checkpoint");
     std::ostringstream buf;
     buf << f.rdbuf();
-    In in{std::istringstream(buf.str()), file.string()};
+    const std::string bytes = buf.str();
+    In in{std::istringstream(bytes), file.string()};
     char m[8];
     if (in.s.read(m, 8) && std::memcmp(m, magic, 7) == 0 && m[7] != magic[7])
         throw InputError(file.string() + ": checkpoint format version " + std::string(1, m[7]) + ", this clamdem reads version "
                          + std::string(1, magic[7]) + "; rerun from the start");
     if (!in.s || std::memcmp(m, magic, 8) != 0)
         throw InputError(file.string() + ": not a clamdem checkpoint (bad magic)");
+    check_case(bytes, file.string(), *this);  // before any state is replaced
     time_ = in.get<double>();
     step_ = in.get<long>();
     bonds_formed_ = in.get<std::uint8_t>() != 0;
@@ -468,7 +537,6 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
             P.time = in.get<double>();
         }
     }
-    if (in.s.read(tag, 5) && std::memcmp(tag, "CASE.", 5) == 0) check_case(in, *this, n);
 }
 
 }  // namespace dem

@@ -381,8 +381,9 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
             }
             running.push_back({i, pid, Clock::now()});
         }
-        // One line per finished run, after its successor has started (the
-        // running count is then the steady one, not the gap between).
+        // A line after runs have finished, once their successors have
+        // started (the running count is then the steady one, not the gap
+        // between); runs that finish in one poll share the line.
         if (finished) {
             progress(running.size());
             finished = false;

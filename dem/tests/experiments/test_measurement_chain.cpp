@@ -87,9 +87,11 @@ TEST_CASE("A gauge filter at or above the sampling's Nyquist frequency is read w
     // What read_chain prints on stderr for a `measurement` section.
     auto read = [](const std::string& yaml, MeasurementChain& c) {
         std::ostringstream err;
-        std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
+        struct Restore {  // std::cerr back to its own buffer, also on a throw
+            std::streambuf* old;
+            ~Restore() { std::cerr.rdbuf(old); }
+        } restore{std::cerr.rdbuf(err.rdbuf())};
         c = read_chain(dem::io::YamlNode::parse(yaml, "drop.yaml"));
-        std::cerr.rdbuf(old);
         return err.str();
     };
     MeasurementChain c;

@@ -483,15 +483,12 @@ TEST_CASE("A checkpoint belongs to its case: other particles are refused, other 
     // What the restart prints on stderr.
     auto restart = [&](Simulation& s) {
         std::ostringstream err;
-        std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
-        try {
-            s.initialise();
-            s.read_checkpoint(file);
-        } catch (...) {
-            std::cerr.rdbuf(old);
-            throw;
-        }
-        std::cerr.rdbuf(old);
+        struct Restore {  // std::cerr back to its own buffer, also on a throw
+            std::streambuf* old;
+            ~Restore() { std::cerr.rdbuf(old); }
+        } restore{std::cerr.rdbuf(err.rdbuf())};
+        s.initialise();
+        s.read_checkpoint(file);
         return err.str();
     };
     {   // the same case: no word
@@ -504,6 +501,28 @@ TEST_CASE("A checkpoint belongs to its case: other particles are refused, other 
         s.particles.radius[13] = 1.02e-3;
         CHECK_THROWS_WITH(restart(s), Catch::Contains("written for another case: particle 14 has radius 0.001 m in the "
                                                       "checkpoint and 0.00102 m in the case"));
+    }
+    {   // smaller: refused by the same check, before the state is read (not by a lost contact)
+        Simulation s = make();
+        s.particles.radius[13] = 0.9e-3;
+        CHECK_THROWS_WITH(restart(s), Catch::Contains("particle 14 has radius 0.001 m in the checkpoint and 0.0009 m"));
+        CHECK(s.step_index() == 0);  // nothing of the checkpoint's state was taken
+    }
+    {   // a bond type in front of the stored one: the stored bonds would change type
+        Simulation s = make();
+        BondType t = s.bond_types[0];
+        t.name = "m-wall";
+        t.material_b = 1;
+        s.bond_types.insert(s.bond_types.begin(), t);
+        CHECK_THROWS_WITH(restart(s), Catch::Contains("bond type 1 is m-m in the checkpoint and m-wall in the case"));
+    }
+    {   // one after it: allowed, and named as new
+        Simulation s = make();
+        BondType t = s.bond_types[0];
+        t.name = "wall-m";  // the pair in the other order: the same pair
+        t.material_a = 1;
+        s.bond_types.push_back(t);
+        CHECK_THAT(restart(s), Catch::Contains("bonds.wall-m.normal_stiffness = 1e+11 is new"));
     }
     {   // another density: the masses differ
         Simulation s = make();

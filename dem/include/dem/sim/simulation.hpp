@@ -255,13 +255,15 @@ public:
     /// the same state, bit for bit, as an uninterrupted run.
     void write_checkpoint(const std::filesystem::path& file) const;
     /// Replaces the dynamic state by a checkpoint's; the configuration
-    /// (materials, bond types, walls, settings) must be the same. Refused
-    /// (InputError naming the particle and both values) when a particle's
-    /// material, radius, contact radius, mass or inertia differs from the
-    /// checkpoint's; a material, interaction, bond-type or gravity parameter
-    /// that differs is named in a warning on stderr and the run continues
-    /// with the case's value. (Files written before these were stored, and
-    /// thus unchecked, still restart.)
+    /// (materials, bond types, walls, settings) must be the same. Refused,
+    /// before any state is replaced (InputError naming the particle or bond
+    /// type and both values), when a particle's id, material, radius, contact
+    /// radius, mass or inertia differs from the checkpoint's (so also a
+    /// density of a material that particles are of), or the bond types
+    /// (by position) do; another material, interaction, bond-type or gravity
+    /// parameter is named in a warning on stderr and the run continues with
+    /// the case's value. Files written before these were stored restart
+    /// unchecked.
     void read_checkpoint(const std::filesystem::path& file);
 
     /// Throws StateError naming the first particle with a non-finite state.

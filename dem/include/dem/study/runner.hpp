@@ -43,7 +43,7 @@
 /// lines of the log, and it is a `failed` RunResult with that message —
 /// never a silently missing value.
 ///
-/// Progress (one line per finished run, on `progress` if set):
+/// Progress (a line when runs have finished, on `progress` if set):
 ///   `[runs] 7/20 done (3 cached), 1 failed, 2 running, 41 s elapsed, ~1 min 10 s left`
 /// The remaining time is the mean wall time of the runs finished in this
 /// session times the runs left, divided by the parallel slots.
