@@ -7,7 +7,9 @@
 #     clam mass is the unscaled mass times scale^3 (density kept), to 1e-9;
 #   - the 130 cm row of fracture_rate.csv carries Table 3's rate 1;
 #   - peak_force.csv: measured mean below raw mean;
-#   - a second call reruns nothing (4 cached).
+#   - a second call reruns nothing (4 cached);
+#   - a base whose physics override the model refuses stops the batch
+#     before any drop runs (exit 3, naming the base file's line).
 cd "${0%/*}" || exit 1
 repo=$(cd ../.. && pwd -P)
 # shellcheck source=../../etc/bashrc
@@ -60,4 +62,14 @@ awk -F, '$1==130 && $7==1 {f=1} END{exit !f}' "$r/fracture_rate.csv" && echo "ok
 awk -F, '$1=="model_measured"{m=$4} $1=="model_raw"{w=$4} END{exit !(m>0 && m<w)}' "$r/peak_force.csv" && echo "ok   measured mean < raw mean" || { echo "FAIL peak_force.csv means"; cat "$r/peak_force.csv"; fail=1; }
 clamdem drop-batch "$run/batch.yaml" > "$run/log.batch2" 2>&1 || { cat "$run/log.batch2"; echo "FAIL: second drop-batch"; exit 1; }
 grep -q "4 drops (4 cached, 0 failed)" "$run/log.batch2" && echo "ok   second call all cached" || { echo "FAIL second call reran drops"; cat "$run/log.batch2"; fail=1; }
+{ cat "$run/drop.yaml"; echo "physics:"; echo "  bonds:"; echo "    shell-shell: {normal_strength: -5}"; } > "$run/drop_neg.yaml"
+sed 's|^base: .*|base: drop_neg.yaml|; s|^output: .*|output: results_neg|' "$run/batch.yaml" > "$run/batch_neg.yaml"
+clamdem drop-batch "$run/batch_neg.yaml" > "$run/log.batch_neg" 2>&1
+rc=$?
+if [ "$rc" -eq 3 ] && grep -q "drop_neg.yaml:[0-9]*: physics: with this override" "$run/log.batch_neg" \
+    && grep -q "normal_strength: value -5 is outside" "$run/log.batch_neg" && [ ! -d "$run/results_neg/cache" ]; then
+    echo "ok   a base with a refused physics override stops the batch before any drop (exit 3)"
+else
+    cat "$run/log.batch_neg"; echo "FAIL a base with a refused override: exit $rc"; fail=1
+fi
 exit $fail

@@ -58,8 +58,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -251,6 +253,12 @@ int cmd_drop_batch(int argc, char** argv)
     if (!fs::exists(model_dir / "model.yaml"))
         throw InputError(base_file.string() + ": model " + model_dir.string() +
                          " has no model.yaml (build it first: clamdem build, tutorials/clamdem/clamModel)");
+    {   // the case the base makes of its model (a physics override the model refuses), once
+        std::ifstream in(base_file);
+        std::stringstream text;
+        text << in.rdbuf();
+        check_drop_case(text.str(), base_file.string(), base_file.parent_path());
+    }
     base["model"] = model_dir.string();
     base["output"]["vtk_interval"] = g(vtk_interval);
     // The batch reports no energies: the tally is off unless the base asks for it.
