@@ -10,7 +10,10 @@ if (!adjustTimeStep && CoNum > maxCo)
             << "Courant number " << CoNum << " with the fixed deltaT "
             << runTime.deltaTValue() << " s is above 5 x maxCo (maxCo "
             << maxCo << ", system/controlDict; adjustTimeStep no)" << nl
-            << "Reduce deltaT, or set adjustTimeStep yes"
+            << "Reduce deltaT (a whole number of DEM steps), or set"
+            << " adjustTimeStep yes with subStepping adjust in"
+            << " constant/demCouplingProperties (the DEM step then shrinks"
+            << " to deltaT/n)"
             << exit(FatalError);
     }
     if (nCourantWarnings++ % 100 == 0)

@@ -147,6 +147,22 @@ int main(int argc, char *argv[])
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+    // A run with nothing to do (endTime not after the start, e.g. a restart
+    // whose endTime was not raised) says so rather than end quietly
+    if
+    (
+        runTime.endTime().value()
+     <= runTime.value() + 0.5*runTime.deltaTValue()
+    )
+    {
+        WarningInFunction
+            << "endTime " << runTime.endTime().value()
+            << " s is not after the start time " << runTime.value()
+            << " s: no time step to run (raise endTime in"
+            << " system/controlDict, or the file it includes it from)"
+            << endl;
+    }
+
     Info<< "\nStarting time loop\n" << endl;
 
     label nCourantWarnings = 0;

@@ -1,7 +1,7 @@
-// Progress of the run after each step: the share of [startTime, endTime]
-// done, the wall-clock time since the solver started, and an estimate of the
-// time left (the mean wall time per simulated second so far, times the
-// simulated time left), e.g.
+// Progress of the run after each step: the share of [0, endTime] done, the
+// wall-clock time since the solver started, and an estimate of the time left
+// (the mean wall time per simulated second of this run so far, from its
+// startTime, times the simulated time left), e.g.
 //     Progress 12.5 % of endTime 0.01 s, elapsed 4 min 10 s, ~29 min 10 s left
 {
     const scalar t0 = runTime.startTime().value();
@@ -28,7 +28,9 @@
         return os.str();
     };
 
-    Info<< "Progress " << 0.1*std::round(1000*done) << " % of endTime "
+    const scalar tEnd = runTime.endTime().value();
+    const scalar whole = tEnd > 0 ? min(max(runTime.value()/tEnd, 0), 1) : 1;
+    Info<< "Progress " << 0.1*std::round(1000*whole) << " % of endTime "
         << runTime.endTime().value() << " s, elapsed " << duration(wall).c_str();
     if (done > 0 && done < 1)
     {

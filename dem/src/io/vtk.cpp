@@ -373,7 +373,7 @@ void PvdSeries::add(double time, const fs::path& dataset_relative_to_pvd) {
 void PvdSeries::drop_after(double time) {
     std::vector<Entry> kept;
     for (const auto& e : entries_) {
-        if (e.time <= time) kept.push_back(e);
+        if (e.time <= time + 1e-9 * std::abs(time)) kept.push_back(e);
     }
     entries_ = std::move(kept);
     write();

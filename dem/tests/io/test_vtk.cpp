@@ -319,6 +319,16 @@ TEST_CASE("PvdSeries lists datasets in order and resumes", "[io]") {
         s.add(0.0, "a.vtp");
     }
     CHECK(entries_of() == E{{"0", "a.vtp"}});
+    {   // A restart at a time read from an OpenFOAM folder name keeps the frame of
+        // that time, stored as 3 x 1.1025e-05 (a few ulp above 3.3075e-05).
+        PvdSeries s(pvd);
+        const double dt = 1.1025e-05;
+        for (int k = 1; k <= 4; ++k) s.add(k * dt, "f" + std::to_string(k) + ".vtp");
+        REQUIRE(3 * dt != 3.3075e-05);
+        s.drop_after(3.3075e-05);
+        CHECK(s.entries().size() == 3);
+        CHECK(s.entries().back().file == "f3.vtp");
+    }
     PvdSeries s(pvd);
     CHECK_THROWS_AS(s.add(std::nan(""), "x.vtp"), IoError);
 }

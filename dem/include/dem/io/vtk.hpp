@@ -78,7 +78,9 @@ public:
     void add(double time, const std::filesystem::path& dataset_relative_to_pvd);
 
     /// Drops entries later than `time` (a restart from an earlier state) and
-    /// rewrites the file.
+    /// rewrites the file. An entry within 1e-9 |time| of it is kept: a time
+    /// read back from an OpenFOAM time folder's name ("3.3075e-05") may be
+    /// a few ulp from the one stored when the frame was written.
     void drop_after(double time);
 
     const std::vector<Entry>& entries() const { return entries_; }
