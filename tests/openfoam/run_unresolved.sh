@@ -20,8 +20,9 @@
 #      independently of the C++);
 #    - the velocity has converged: it changed by less than 0.1 % over the
 #      last 50 ms;
-#    - input guards: a misspelt keyword (top level, unresolvedCoeffs) and a
-#      restart whose DEM checkpoints are gone are refused at start-up; the
+#    - input guards: a misspelt keyword (top level, unresolvedCoeffs), a
+#      misspelt demStart value and a restart whose DEM checkpoints are gone
+#      are refused at start-up; the
 #      tutorial's Allrun stops on a mesh that fails checkMesh.
 # 2. packedBed: water (nu = 1e-6 m2/s) at a superficial 0.01 m/s through a
 #    fixed simple-cubic bed of 1 mm spheres (void fraction 1 - pi/6),
@@ -151,6 +152,9 @@ refused "$g" "Unknown keyword actve (line" "a misspelt top-level keyword"
 rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
 sed -i 's/^\( *\)coupling \+oneWay;/\1couplng oneWay;/' "$g/constant/demCouplingProperties"
 refused "$g" "Unknown keyword couplng (line" "a misspelt keyword in unresolvedCoeffs"
+rm -rf "$g" && cp -r "$run/settlingMesh" "$g"  # a fresh start: demStart is checked all the same
+sed -i 's/^\( *active .*\)$/\1\ndemStart        restrt;/' "$g/constant/demCouplingProperties"
+refused "$g" "Unknown demStart restrt" "a misspelt demStart value on a fresh start"
 rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
 rm -rf "$g/dem"
 sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"

@@ -183,6 +183,19 @@ void Foam::demCoupling::createDem()
             << exit(FatalIOError);
     }
 
+    // demStart is used only when a run starts after 0 without a DEM
+    // checkpoint; a wrong value is refused at every start
+    {
+        const word start(dict_.getOrDefault<word>("demStart", "checkpoint"));
+        if (start != "checkpoint" && start != "initial")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Unknown demStart " << start << nl << nl
+                << "Valid demStart :" << nl << "2(checkpoint initial)" << nl
+                << exit(FatalIOError);
+        }
+    }
+
     // One thread per rank in parallel (the DEM is replicated on each)
     s.threads = dict_.getOrDefault<label>("demThreads", 0);
     if (s.threads < 0)
@@ -274,13 +287,6 @@ void Foam::demCoupling::restartDem()
                 << " holds none)" << nl
                 << "To start the DEM from its initial state on this flow,"
                 << " set demStart initial; (default checkpoint)"
-                << exit(FatalIOError);
-        }
-        else if (start != "initial")
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Unknown demStart " << start << nl << nl
-                << "Valid demStart :" << nl << "2(checkpoint initial)" << nl
                 << exit(FatalIOError);
         }
         Info<< "demCoupling: no DEM checkpoint for start time "
