@@ -2,7 +2,26 @@
 // Small builders shared by the unit tests.
 #include "dem/sim/simulation.hpp"
 
+#include <iostream>
+#include <sstream>
+#include <string>
+
 namespace dem::test {
+
+/// What std::cerr receives while it lives (warnings of the code under test);
+/// std::cerr gets its own buffer back on destruction, also on a throw.
+class CerrCapture {
+public:
+    CerrCapture() : old_(std::cerr.rdbuf(text_.rdbuf())) {}
+    ~CerrCapture() { std::cerr.rdbuf(old_); }
+    CerrCapture(const CerrCapture&) = delete;
+    CerrCapture& operator=(const CerrCapture&) = delete;
+    std::string str() const { return text_.str(); }
+
+private:
+    std::ostringstream text_;
+    std::streambuf* old_;
+};
 
 /// One material "m" (and "wall"), with a single interaction for all pairs.
 inline void one_material(Simulation& s, double rho, double G, double nu, double e, double mu_s, double mu_r,

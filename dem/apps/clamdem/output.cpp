@@ -31,7 +31,7 @@ void remove_frames(const std::filesystem::path& dir)
     std::vector<std::filesystem::path> old;
     for (; it != end; it.increment(ec)) {
         const std::string n = it->path().filename().string();
-        for (const std::string prefix : {"particles_", "bonds_"}) {
+        for (const std::string prefix : {"particles_", "bonds_"}) {  // write_vtk's names: prefix, 6 digits, .vtp
             const std::size_t p = prefix.size();
             if (n.size() != p + 10 || n.compare(0, p, prefix) != 0 || n.compare(p + 6, 4, ".vtp") != 0) continue;
             bool digits = true;

@@ -1,14 +1,13 @@
 // The measurement chain against closed forms: static gain, impulse
 // preservation, the Butterworth -3 dB point and the damped oscillator's
 // impulse response.
+#include "../support.hpp"
 #include "dem/experiments/measurement_chain.hpp"
 #include "dem/io/yaml_node.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <iostream>
-#include <sstream>
 
 using namespace dem::experiments;
 
@@ -86,11 +85,7 @@ TEST_CASE("A gauge filter at or above the sampling's Nyquist frequency is read w
 {
     // What read_chain prints on stderr for a `measurement` section.
     auto read = [](const std::string& yaml, MeasurementChain& c) {
-        std::ostringstream err;
-        struct Restore {  // std::cerr back to its own buffer, also on a throw
-            std::streambuf* old;
-            ~Restore() { std::cerr.rdbuf(old); }
-        } restore{std::cerr.rdbuf(err.rdbuf())};
+        const dem::test::CerrCapture err;
         c = read_chain(dem::io::YamlNode::parse(yaml, "drop.yaml"));
         return err.str();
     };

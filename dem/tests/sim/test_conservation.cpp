@@ -482,11 +482,7 @@ TEST_CASE("A checkpoint belongs to its case: other particles are refused, other 
     full.write_checkpoint(file);
     // What the restart prints on stderr.
     auto restart = [&](Simulation& s) {
-        std::ostringstream err;
-        struct Restore {  // std::cerr back to its own buffer, also on a throw
-            std::streambuf* old;
-            ~Restore() { std::cerr.rdbuf(old); }
-        } restore{std::cerr.rdbuf(err.rdbuf())};
+        const test::CerrCapture err;
         s.initialise();
         s.read_checkpoint(file);
         return err.str();
