@@ -92,9 +92,10 @@ constexpr std::size_t any = static_cast<std::size_t>(-1);
 
 // The case a checkpoint belongs to (the CASE block, trailing, found through
 // the footer: its offset and "CASEEND!"; files without it restart
-// unchecked). It is compared with the case before any state is read:
-//   - the particles (ids, materials by name, radius, contact radius, mass,
-//     inertia) and the bond types by position (the stored bonds refer to
+// unchecked). It is compared with the case before any state is replaced:
+//   - the particles (materials by name, radius, contact radius, mass,
+//     inertia; their ids and order are those of the state, checked first)
+//     and the bond types by position (the stored bonds refer to
 //     them by index): a difference is refused, since the stored state is of
 //     those particles and bonds;
 //   - the physical parameters (materials, interactions, bond types,
@@ -177,7 +178,6 @@ void write_case(Out& o, const Simulation& sim)
     const auto at = static_cast<std::uint64_t>(o.s.tellp());
     const ParticleStore& p = sim.particles;
     o.s.write("CASE.", 5);
-    o.arr(p.id);
     o.put<std::uint64_t>(static_cast<std::uint64_t>(sim.materials.size()));
     for (int m = 0; m < sim.materials.size(); ++m) o.str(sim.materials[m].name);
     o.arr(p.material);
@@ -195,8 +195,9 @@ void write_case(Out& o, const Simulation& sim)
 }
 
 // Compares the CASE block of the checkpoint `bytes` (if it has one) with the
-// case of `sim`: throws InputError on a particle or bond type that differs,
-// warns of parameters.
+// case of `sim`, whose particle ids are the checkpoint's (checked before):
+// throws InputError on a particle or bond type that differs, warns of
+// parameters.
 void check_case(const std::string& bytes, const std::string& file, const Simulation& sim)
 {
     const std::size_t tail = sizeof(std::uint64_t) + sizeof case_footer;
@@ -213,9 +214,6 @@ void check_case(const std::string& bytes, const std::string& file, const Simulat
     const std::size_t n = p.size();
     const std::string restore = "; a restart continues the case that wrote the checkpoint: restore that case, or "
                                 "run from the start";
-    std::vector<Id> ids;
-    in.arr(ids, n, "particle count");
-    if (ids != p.id) throw InputError(file + ": checkpoint particle ids differ from the model's");
     const auto nm = in.get<std::uint64_t>();
     if (nm > (1u << 20)) throw InputError(file + ": checkpoint is truncated or corrupt");
     std::vector<std::string> names(nm);
@@ -396,17 +394,21 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
                          + std::string(1, magic[7]) + "; rerun from the start");
     if (!in.s || std::memcmp(m, magic, 8) != 0)
         throw InputError(file.string() + ": not a clamdem checkpoint (bad magic)");
-    check_case(bytes, file.string(), *this);  // before any state is replaced
-    time_ = in.get<double>();
-    step_ = in.get<long>();
-    bonds_formed_ = in.get<std::uint8_t>() != 0;
-    work_in_ = in.get<double>();
-    mech0_ = in.get<double>();
+    const double time = in.get<double>();
+    const long step = in.get<long>();
+    const bool bonds_formed = in.get<std::uint8_t>() != 0;
+    const double work_in = in.get<double>(), mech0 = in.get<double>();
     ParticleStore& p = particles;
     const std::size_t n = p.size();
     std::vector<Id> ids;
     in.arr(ids, n, "particle count");
     if (ids != p.id) throw InputError(file.string() + ": checkpoint particle ids differ from the model's");
+    check_case(bytes, file.string(), *this);  // the particles in the same order: before any state is replaced
+    time_ = time;
+    step_ = step;
+    bonds_formed_ = bonds_formed;
+    work_in_ = work_in;
+    mech0_ = mech0;
     in.varr(p.x, n, "positions");
     in.varr(p.v, n, "velocities");
     in.varr(p.omega, n, "angular velocities");
