@@ -22,7 +22,10 @@
 #     within 1e-6, and the same bonds are broken (bonds.dat, breaks.csv);
 #   - restart: the run continued from the DEM checkpoint at the 6th step
 #     ends with the same clam load (1e-9) and DEM state (holder reaction,
-#     1e-9) as the uninterrupted run.
+#     1e-9) as the uninterrupted run;
+#   - start-up: a deltaT that is not a whole number of DEM steps, and a
+#     clam placed 10 mm off the mesh's clam patch, stop before the first
+#     time step, naming the cause.
 cd "${0%/*}" || exit
 here=$(pwd -P)
 repo=$(cd ../.. && pwd -P)
@@ -140,5 +143,23 @@ for f in "postProcessing/demCoupling/$tRestart/clamLoads.dat:$run/serial/$loads"
         || fail "restart vs uninterrupted (${f%%:*}): $result"
     echo "run_clamJet: restart from $tRestart vs uninterrupted, ${f##*/}: $result"
 done
+
+# Start-up checks: a case that cannot run stops before its first time step,
+# with the message that names the fix
+refused() {  # refused <name> <file> <sed expression> <expected message>
+    local d=$run/$1
+    cp -r "$run/mesh" "$d"
+    sed -i "$3" "$d/$2" || fail "$1: cannot edit $2"
+    ! cmp -s "$run/mesh/$2" "$d/$2" || fail "$1: the edit of $2 changed nothing"
+    (cd "$d" && demPimpleFoam > log.demPimpleFoam 2>&1) && fail "$1: demPimpleFoam ran"
+    grep -q "$4" "$d/log.demPimpleFoam" || { tail -n 20 "$d/log.demPimpleFoam"; fail "$1: no \"$4\""; }
+    ! grep -q "^Time = " "$d/log.demPimpleFoam" || fail "$1: stopped only after a time step"
+    echo "run_clamJet: $1: refused at start-up: $4"
+}
+refused badDeltaT system/caseParameters \
+    "s/^deltaT .*/deltaT $(awk -v t="$deltaT" 'BEGIN { printf "%.9g", 1.01 * t }');/" \
+    "is not a whole number of DEM steps"
+refused misplaced constant/demCouplingProperties "s/position    (0 0 0);/position    (0.01 0 0);/" \
+    "The clam patch clam is not on the DEM clam"
 
 echo "run_clamJet: PASSED"

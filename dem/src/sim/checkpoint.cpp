@@ -197,8 +197,8 @@ void write_case(Out& o, const Simulation& sim)
 // Compares the CASE block of the checkpoint `bytes` (if it has one) with the
 // case of `sim`, whose particle ids are the checkpoint's (checked before):
 // throws InputError on a particle or bond type that differs, warns of
-// parameters.
-void check_case(const std::string& bytes, const std::string& file, const Simulation& sim)
+// parameters on `warnings`.
+void check_case(const std::string& bytes, const std::string& file, const Simulation& sim, std::ostream& warnings)
 {
     const std::size_t tail = sizeof(std::uint64_t) + sizeof case_footer;
     if (bytes.size() < tail || bytes.compare(bytes.size() - 8, 8, case_footer, 8) != 0) return;  // older file
@@ -278,9 +278,9 @@ void check_case(const std::string& bytes, const std::string& file, const Simulat
     for (const auto& kv : stored) changes.push_back(kv.first + " (in the checkpoint) is not in the case");
     const std::size_t shown = 8;
     for (std::size_t k = 0; k < changes.size() && k < shown; ++k)
-        std::cerr << "warning: " << file << ": " << changes[k] << "; the run continues with the case's values\n";
+        warnings << "warning: " << file << ": " << changes[k] << "; the run continues with the case's values\n";
     if (changes.size() > shown)
-        std::cerr << "warning: " << file << ": and " << changes.size() - shown << " more parameters differ\n";
+        warnings << "warning: " << file << ": and " << changes.size() - shown << " more parameters differ\n";
 }
 
 }  // namespace
@@ -381,6 +381,11 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const
 
 void Simulation::read_checkpoint(const std::filesystem::path& file)
 {
+    read_checkpoint(file, std::cerr);
+}
+
+void Simulation::read_checkpoint(const std::filesystem::path& file, std::ostream& warnings)
+{
     if (!initialised_) initialise();
     std::ifstream f(file, std::ios::binary);
     if (!f) throw InputError(file.string() + ": cannot open checkpoint");
@@ -403,7 +408,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     std::vector<Id> ids;
     in.arr(ids, n, "particle count");
     if (ids != p.id) throw InputError(file.string() + ": checkpoint particle ids differ from the model's");
-    check_case(bytes, file.string(), *this);  // the particles in the same order: before any state is replaced
+    check_case(bytes, file.string(), *this, warnings);  // the particles in the same order: before any state is replaced
     time_ = time;
     step_ = step;
     bonds_formed_ = bonds_formed;

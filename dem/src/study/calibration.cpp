@@ -672,6 +672,16 @@ private:
         ro.timeout_s = R.timeout;
         ro.progress = opt_.quiet ? nullptr : &log_;
         ro.label = stage;
+        // The observable is read from each summary as its run ends: a wrong
+        // one stops the study after one run.
+        ro.check = [&R](const io::Json& summary) {
+            try {
+                json_at_path(summary, R.observable).as_double();
+                return std::string();
+            } catch (const std::exception& e) {
+                return "observable '" + R.observable + "': " + e.what();
+            }
+        };
         const auto res = run_jobs(jobs, ro);
         const std::string fail = failure_report(res);
         if (!fail.empty()) throw std::runtime_error("stage '" + stage + "': " + fail);

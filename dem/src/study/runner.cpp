@@ -38,6 +38,7 @@ const char* to_string(RunStatus s)
     case RunStatus::ran: return "ran";
     case RunStatus::cached: return "cached";
     case RunStatus::failed: return "failed";
+    case RunStatus::skipped: return "skipped";
     }
     return "?";
 }
@@ -268,12 +269,23 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
     double ran_wall = 0;
     const std::size_t total = unique.size();
     std::vector<std::size_t> pending;
+    std::string refused;  // the first summary that check refused: no run starts after it
     for (std::size_t i : unique) {
         RunResult& r = results[i];
         const fs::path done = r.dir / "done";
         if (fs::exists(done)) {
             std::string why;
             if (read_summary(r.dir / "summary.json", r.summary, why)) {
+                const std::string no = opt.check ? opt.check(r.summary) : std::string();
+                if (!no.empty()) {
+                    r.status = RunStatus::failed;
+                    r.summary = io::Json();
+                    r.error = "run '" + r.name + "' (cached, " + (r.dir / "summary.json").string() + "): " + no + "\n";
+                    ++n_failed;
+                    if (opt.progress) *opt.progress << r.error << std::flush;
+                    if (refused.empty()) refused = r.error;
+                    continue;
+                }
                 r.status = RunStatus::cached;
                 try {
                     r.wall_s = io::read_json(done).at("wall_s").as_double();
@@ -326,8 +338,8 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
 
     std::size_t next = 0;
     bool finished = false;  // a run ended since the last progress line
-    while (next < pending.size() || !running.empty()) {
-        while (next < pending.size() && static_cast<int>(running.size()) < opt.parallel) {
+    while ((refused.empty() && next < pending.size()) || !running.empty()) {
+        while (refused.empty() && next < pending.size() && static_cast<int>(running.size()) < opt.parallel) {
             const std::size_t i = pending[next++];
             RunResult& r = results[i];
             const Job& job = jobs[i];
@@ -428,10 +440,16 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
                     stamp["wall_s"] = wall;
                     stamp["finished"] = now_iso();
                     io::write_json(r.dir / "done", stamp);
-                    r.status = RunStatus::ran;
-                    ++n_done;
-                    ++n_ran;
                     ran_wall += wall;
+                    ++n_ran;
+                    const std::string no = opt.check ? opt.check(r.summary) : std::string();
+                    if (no.empty()) {
+                        r.status = RunStatus::ran;
+                        ++n_done;
+                    } else {
+                        fail(r, no + " (the run itself succeeded and stays cached)");
+                        if (refused.empty()) refused = r.error;
+                    }
                 }
             }
             running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
@@ -440,6 +458,12 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
         if (!any && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     if (finished) progress(0);
+    // After a refused summary, the runs that did not start.
+    for (; next < pending.size(); ++next) {
+        RunResult& r = results[pending[next]];
+        r.status = RunStatus::skipped;
+        r.error = "run '" + r.name + "' not started: the runner stopped at a refused summary\n";
+    }
     // Jobs sharing a key take the owner's result under their own name.
     for (std::size_t i = 0; i < jobs.size(); ++i) {
         const std::size_t o = first_of.at(results[i].key);
@@ -454,14 +478,17 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
 std::string failure_report(const std::vector<RunResult>& results)
 {
     std::string o;
-    std::size_t n = 0;
+    std::size_t n = 0, skipped = 0;
     for (const auto& r : results)
-        if (!r.ok()) {
+        if (r.status == RunStatus::skipped) {
+            ++skipped;
+        } else if (!r.ok()) {
             ++n;
             o += r.error;
         }
-    if (n == 0) return {};
-    return std::to_string(n) + " of " + std::to_string(results.size()) + " runs failed:\n" + o;
+    if (n + skipped == 0) return {};
+    return std::to_string(n) + " of " + std::to_string(results.size()) + " runs failed" +
+           (skipped ? " (" + std::to_string(skipped) + " more not started after it)" : "") + ":\n" + o;
 }
 
 }  // namespace dem::study

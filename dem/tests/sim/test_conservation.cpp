@@ -535,6 +535,17 @@ TEST_CASE("A checkpoint belongs to its case: other particles are refused, other 
                                         "run continues with the case's values"));
         CHECK_THAT(err, Catch::Contains("gravity[2] = 0 in the checkpoint, -9.81 in the case"));
         CHECK(s.step_index() == 200);
+        // The same warnings into a stream of the caller's, and none on stderr.
+        Simulation t = make();
+        t.bond_types[0].normal_strength = 6e5;
+        t.settings.gravity = Vec3(0, 0, -9.81);
+        t.initialise();
+        std::ostringstream mine;
+        const test::CerrCapture cerr_text;
+        t.read_checkpoint(file, mine);
+        CHECK(mine.str() == err);
+        CHECK(cerr_text.str().empty());
+        CHECK(t.step_index() == 200);
     }
     std::filesystem::remove(file);
 }

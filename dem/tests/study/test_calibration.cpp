@@ -362,4 +362,16 @@ TEST_CASE("calibrate: a rebuilt model or program reruns the cached runs", "[stud
     CHECK(runs() == 16);
     REQUIRE(run_calibration(tmp / "study.yaml", {0, true}, log) == 0);
     CHECK(runs() == 16);
+    // A wrong observable stops the study after its first run (one at a
+    // time here), which stays cached for the corrected study.
+    spit(tmp / "model.sh", slurp(tmp / "model.sh") + "# rebuilt again\n");
+    std::string wrong = slurp(tmp / "study.yaml");
+    wrong.replace(wrong.find("observable: f"), 13, "observable: g");
+    spit(tmp / "wrong.yaml", wrong);
+    CHECK_THROWS_WITH(run_calibration(tmp / "wrong.yaml", {1, true}, log),
+                      Catch::Contains("1 of 4 runs failed (3 more not started after it)")
+                          && Catch::Contains("observable 'g'"));
+    CHECK(runs() == 17);
+    REQUIRE(run_calibration(tmp / "study.yaml", {1, true}, log) == 0);
+    CHECK(runs() == 20);
 }

@@ -155,6 +155,48 @@ TEST_CASE("Runner: an interrupted study resumes and repeats no finished run", "[
     CHECK(std::count(after.begin(), after.end(), '\n') == 6);
 }
 
+TEST_CASE("Runner: a summary that check refuses stops the batch, and the run stays cached", "[study][runner]")
+{
+    TempDir tmp("check");
+    const std::string count = (tmp / "count.txt").string();
+    std::vector<Job> jobs;
+    for (int i = 0; i < 5; ++i)  // r1 writes "w", not the "v" that the check wants
+        jobs.push_back(sh_job("r" + std::to_string(i), "echo r" + std::to_string(i) + " >> " + count + "\necho '{\"" +
+                                                           (i == 1 ? "w" : "v") + "\": " + std::to_string(i) +
+                                                           "}' > summary.json\n"));
+    RunnerOptions opt;
+    opt.cache_dir = tmp / "cache";
+    opt.parallel = 1;
+    const auto want_v = [](const dem::io::Json& s) {
+        return s.contains("v") ? std::string() : std::string("no key v");
+    };
+    opt.check = want_v;
+    auto res = run_jobs(jobs, opt);
+    CHECK(res[0].status == RunStatus::ran);
+    CHECK(res[1].status == RunStatus::failed);
+    CHECK_THAT(res[1].error, Catch::Contains("run 'r1' failed: no key v (the run itself succeeded"));
+    for (int i = 2; i < 5; ++i) {
+        CHECK(res[i].status == RunStatus::skipped);
+        CHECK(!res[i].ok());
+    }
+    CHECK(slurp(count) == "r0\nr1\n");  // nothing started after the refused run
+    CHECK_THAT(failure_report(res), Catch::StartsWith("1 of 5 runs failed (3 more not started after it):\nrun 'r1' failed"));
+    // Without the check r1 is found in the cache, the others run.
+    opt.check = nullptr;
+    res = run_jobs(jobs, opt);
+    CHECK(res[1].status == RunStatus::cached);
+    for (int i = 2; i < 5; ++i) CHECK(res[i].status == RunStatus::ran);
+    CHECK(slurp(count) == "r0\nr1\nr2\nr3\nr4\n");
+    // With it, the cached r1 is refused as well; the other cached runs pass.
+    opt.check = want_v;
+    res = run_jobs(jobs, opt);
+    CHECK(res[0].status == RunStatus::cached);
+    CHECK(res[1].status == RunStatus::failed);
+    CHECK_THAT(res[1].error, Catch::Contains("run 'r1' (cached, ") && Catch::Contains("no key v"));
+    for (int i = 2; i < 5; ++i) CHECK(res[i].status == RunStatus::cached);
+    CHECK(failure_report(res).rfind("1 of 5 runs failed:", 0) == 0);
+}
+
 TEST_CASE("Runner: N at a time, timeouts, missing programs, thread setting", "[study][runner]")
 {
     TempDir tmp("parallel");

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <omp.h>
@@ -462,10 +463,11 @@ void DemBridge::write_checkpoint(const std::string& file) const
     impl_->sim.write_checkpoint(file);
 }
 
-void DemBridge::read_checkpoint(const std::string& file)
+void DemBridge::read_checkpoint(const std::string& file, bool warn)
 {
     try {
-        impl_->sim.read_checkpoint(file);
+        std::ostringstream dropped;
+        impl_->sim.read_checkpoint(file, warn ? std::cerr : dropped);
     } catch (const std::exception& e) {
         throw std::runtime_error(std::string("DEM restart: ") + e.what());
     }

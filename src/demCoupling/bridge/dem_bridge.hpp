@@ -146,7 +146,10 @@ public:
     /// breaks.csv (all events so far).
     void write_output(const std::string& tag, double time);
     void write_checkpoint(const std::string& file) const;
-    void read_checkpoint(const std::string& file);
+    /// Restores a checkpoint (Simulation::read_checkpoint); `warn` false
+    /// drops its warnings of changed parameters (the ranks but one of a
+    /// parallel run).
+    void read_checkpoint(const std::string& file, bool warn = true);
 
 private:
     struct Impl;

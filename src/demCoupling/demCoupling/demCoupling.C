@@ -245,7 +245,9 @@ void Foam::demCoupling::restartDem()
     {
         try
         {
-            dem_->read_checkpoint(checkpoint);
+            // Every rank holds the whole DEM; one of them names the
+            // parameters that differ from the checkpoint's
+            dem_->read_checkpoint(checkpoint, Pstream::master());
         }
         catch (const std::exception& e)
         {
@@ -628,6 +630,13 @@ Foam::demCoupling::demCoupling(const fvMesh& mesh)
     peakUtilAt_.setSize(nTypes, Zero);
 
     restartDem();
+
+    // The checks that need the restored DEM and the fluid step, at start-up
+    // rather than after the first fluid step: the patch against the DEM
+    // clam, and deltaT as a whole number of DEM steps
+    model_->start();
+    subSteps();
+
     openFiles();
 
     Info<< "    substepping " << policy << ": each fluid step is a whole"

@@ -82,6 +82,7 @@
 #include "dem/walls/walls.hpp"
 
 #include <filesystem>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <utility>
@@ -265,6 +266,9 @@ public:
     /// the case's value. Files written before these were stored restart
     /// unchecked.
     void read_checkpoint(const std::filesystem::path& file);
+    /// The same, with the parameter warnings written to `warnings` (a
+    /// parallel run shows them from one rank).
+    void read_checkpoint(const std::filesystem::path& file, std::ostream& warnings);
 
     /// Throws StateError naming the first particle with a non-finite state.
     void check_finite() const;

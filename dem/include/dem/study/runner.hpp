@@ -43,6 +43,13 @@
 /// lines of the log, and it is a `failed` RunResult with that message —
 /// never a silently missing value.
 ///
+/// RunnerOptions::check reads each summary as it comes (a cached one too):
+/// a run whose summary it refuses is `failed` with its reason (and stays in
+/// the cache, since the run itself succeeded), and no further run starts (the
+/// runs in flight finish; the others are `skipped`). A study that reads the
+/// summaries wrongly (an observable that is not there) stops after its first
+/// run rather than after a stage of them.
+///
 /// Progress (a line when runs have finished, on `progress` if set):
 ///   `[runs] 7/20 done (3 cached), 1 failed, 2 running, 41 s elapsed, ~1 min 10 s left`
 /// The remaining time is the mean wall time of the runs finished in this
@@ -51,6 +58,7 @@
 #include "dem/io/json.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -71,6 +79,7 @@ enum class RunStatus {
     ran,     ///< ran in this call and succeeded
     cached,  ///< a finished run was found in the cache
     failed,  ///< see RunResult::error
+    skipped, ///< not started: the runner stopped at a run that check refused
 };
 
 const char* to_string(RunStatus s);
@@ -84,7 +93,7 @@ struct RunResult {
     double wall_s = 0;              ///< wall time of the run (from `done` if cached)
     int exit_code = -1;             ///< exit status; 128+signal if killed; -1 if not run here
     std::string error;              ///< failure reason + log path + log tail; empty if ok
-    bool ok() const { return status != RunStatus::failed; }
+    bool ok() const { return status == RunStatus::ran || status == RunStatus::cached; }
 };
 
 struct RunnerOptions {
@@ -95,6 +104,9 @@ struct RunnerOptions {
     int log_tail_lines = 12;            ///< log lines quoted in a failure report
     std::ostream* progress = nullptr;   ///< progress and failure lines; nullptr: silent
     std::string label = "runs";         ///< prefix of the progress lines
+    /// Unset: no check. Else called on each run's summary.json; a non-empty
+    /// answer is the reason the run fails, and the runner starts no more runs.
+    std::function<std::string(const io::Json& summary)> check;
 };
 
 /// The cache key of a job (16 hex digits); see the file comment.

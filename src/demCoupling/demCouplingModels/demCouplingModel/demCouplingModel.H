@@ -196,6 +196,13 @@ public:
 
     // Member Functions
 
+        //- Once, when the DEM is made and restored (a restart) and before
+        //  the first fluid step: the checks of the mode against the mesh
+        //  and the DEM state, so that a misplaced case stops at start-up
+        //  (nothing by default). Called on every processor.
+        virtual void start()
+        {}
+
         //- At the start of a fluid step, before the PIMPLE loop: what the
         //  fluid equations need of the particles (nothing by default)
         virtual void prepare()

@@ -135,6 +135,66 @@ Foam::demCouplingModels::surface::surface
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::demCouplingModels::surface::start()
+{
+    const fvPatch& patch = mesh_.boundary()[patchi_];
+    const vectorField& Cf = patch.Cf();
+
+    // The faces' nearest particles; setLoads() reassigns them when the
+    // particles have moved (an unchanged state keeps this assignment)
+    if (patch.size())
+    {
+        dem_.assign
+        (
+            reinterpret_cast<const scalar*>(Cf.cdata()),
+            std::size_t(patch.size()),
+            nearest_
+        );
+    }
+
+    // How far the faces are from their particles: a check that the patch
+    // (snappyHexMesh) and the DEM clam are placed alike
+    const std::vector<double> x(dem_.surface_positions());
+    scalar dMax = 0, dSum = 0;
+    forAll(Cf, facei)
+    {
+        const std::size_t i = nearest_[facei];
+        const scalar d =
+            mag(Cf[facei] - vector(x[3*i], x[3*i + 1], x[3*i + 2]));
+        dMax = max(dMax, d);
+        dSum += d;
+    }
+    reduce(dMax, maxOp<scalar>());
+    reduce(dSum, sumOp<scalar>());
+    const label n = returnReduce(patch.size(), sumOp<label>());
+    Info<< "demCoupling: patch face centre to nearest surface particle"
+        << " centre: mean " << dSum/max(n, 1) << " m, max " << dMax
+        << " m" << endl;
+
+    // A patch on its clam lies within about a radius of the surface
+    // particles' centres (quick clam: mean 1.4 r); a mean beyond 3 radii
+    // means the two are placed apart and the loads would act elsewhere
+    std::vector<double> xs, vs, rs;
+    dem_.particle_state(xs, vs, rs);
+    scalar rMax = 0;
+    for (const double r : rs)
+    {
+        rMax = max(rMax, r);
+    }
+    if (dSum/max(n, 1) > 3*rMax)
+    {
+        FatalErrorInFunction
+            << "The clam patch " << patch.name() << " is not on the DEM"
+            << " clam: its face centres lie " << dSum/max(n, 1)
+            << " m (mean) from the nearest surface particle centres,"
+            << " more than 3 particle radii (3 x " << rMax << " m)" << nl
+            << "Check placement (position, rotations) in"
+            << " constant/demCouplingProperties against the mesh's clam"
+            << " surface, and clamModel" << exit(FatalError);
+    }
+}
+
+
 void Foam::demCouplingModels::surface::setLoads()
 {
     const fvPatch& patch = mesh_.boundary()[patchi_];
@@ -181,7 +241,6 @@ void Foam::demCouplingModels::surface::setLoads()
     scalar* scales = couple + 3*nSurf;
     scalar* integrals = scales + 2;
 
-    const bool firstAssignment = nearest_.empty();
     if (patch.size())
     {
         dem_.assign
@@ -200,50 +259,6 @@ void Foam::demCouplingModels::surface::setLoads()
             couple,
             scales
         );
-    }
-
-    if (firstAssignment)
-    {
-        // How far the faces are from their particles: a check that the
-        // patch (snappyHexMesh) and the DEM clam are placed alike
-        const std::vector<double> x(dem_.surface_positions());
-        scalar dMax = 0, dSum = 0;
-        forAll(Cf, facei)
-        {
-            const std::size_t i = nearest_[facei];
-            const scalar d =
-                mag(Cf[facei] - vector(x[3*i], x[3*i + 1], x[3*i + 2]));
-            dMax = max(dMax, d);
-            dSum += d;
-        }
-        reduce(dMax, maxOp<scalar>());
-        reduce(dSum, sumOp<scalar>());
-        const label n = returnReduce(patch.size(), sumOp<label>());
-        Info<< "demCoupling: patch face centre to nearest surface particle"
-            << " centre: mean " << dSum/max(n, 1) << " m, max " << dMax
-            << " m" << endl;
-
-        // A patch on its clam lies within about a radius of the surface
-        // particles' centres (quick clam: mean 1.4 r); a mean beyond 3 radii
-        // means the two are placed apart and the loads would act elsewhere
-        std::vector<double> xs, vs, rs;
-        dem_.particle_state(xs, vs, rs);
-        scalar rMax = 0;
-        for (const double r : rs)
-        {
-            rMax = max(rMax, r);
-        }
-        if (dSum/max(n, 1) > 3*rMax)
-        {
-            FatalErrorInFunction
-                << "The clam patch " << patch.name() << " is not on the DEM"
-                << " clam: its face centres lie " << dSum/max(n, 1)
-                << " m (mean) from the nearest surface particle centres,"
-                << " more than 3 particle radii (3 x " << rMax << " m)" << nl
-                << "Check placement (position, rotations) in"
-                << " constant/demCouplingProperties against the mesh's clam"
-                << " surface, and clamModel" << exit(FatalError);
-        }
     }
 
     const vector Fp(sum(fP));

@@ -161,6 +161,10 @@ public:
 
     // Member Functions
 
+        //- Assign the patch faces to their surface particles and check
+        //  that the patch lies on the DEM clam (placement)
+        virtual void start();
+
         //- Integrate, reduce, map and set the clam patch loads
         virtual void setLoads();
 };
