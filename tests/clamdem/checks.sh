@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2034  # sourced; `fail` is the caller's
 # Check helpers shared by the clamdem integration tests (source it after
 # fail=0). Each check prints "ok   ..." or "FAIL ..." and sets fail=1 on
 # failure; an empty value fails.

@@ -234,7 +234,7 @@ bedFigures() {  # bedFigures <case>: dpBed[Pa/m] dpChannel[Pa] Fz[N] maxDefect
 }
 read -r dpS dPS fzS defS < <(bedFigures "$run/bedSerial")
 read -r dpP dPP fzP defP < <(bedFigures "$run/bedParallel")
-read -r dpE dPE fzE defE < <(bedFigures "$run/bedExplicit")
+read -r dpE _ _ defE < <(bedFigures "$run/bedExplicit")
 awk -v dp="$dpS" -v dP="$dPS" -v fz="$fzS" -v def="$defS" -v defP="$defP" \
     -v dpP="$dpP" -v dPP="$dPP" -v fzP="$fzP" -v ergunTol="$ergunTol" -v forceTol="$forceTol" \
     -v dpE="$dpE" -v defE="$defE" \
