@@ -157,7 +157,7 @@ refused() {  # refused <name> <file> <sed expression> <expected message>
     echo "run_clamJet: $1: refused at start-up: $4"
 }
 refused badDeltaT system/caseParameters \
-    "s/^deltaT .*/deltaT $(awk -v t="$deltaT" 'BEGIN { printf "%.9g", 1.01 * t }');/" \
+    "s/^deltaT .*/deltaT $(awk -v t="$deltaT" -v d="$demDt" 'BEGIN { printf "%.9g", t + 0.5 * d }');/" \
     "is not a whole number of DEM steps"
 refused misplaced constant/demCouplingProperties "s/position    (0 0 0);/position    (0.01 0 0);/" \
     "The clam patch clam is not on the DEM clam"

@@ -270,13 +270,22 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
     const std::size_t total = unique.size();
     std::vector<std::size_t> pending;
     std::string refused;  // the first summary that check refused: no run starts after it
+    // The check's answer; a check that throws refuses with the exception's text.
+    const auto refusal = [&opt](const io::Json& summary) -> std::string {
+        if (!opt.check) return {};
+        try {
+            return opt.check(summary);
+        } catch (const std::exception& e) {
+            return std::string("the summary check failed: ") + e.what();
+        }
+    };
     for (std::size_t i : unique) {
         RunResult& r = results[i];
         const fs::path done = r.dir / "done";
         if (fs::exists(done)) {
             std::string why;
             if (read_summary(r.dir / "summary.json", r.summary, why)) {
-                const std::string no = opt.check ? opt.check(r.summary) : std::string();
+                const std::string no = refusal(r.summary);
                 if (!no.empty()) {
                     r.status = RunStatus::failed;
                     r.summary = io::Json();
@@ -304,12 +313,15 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
     const auto progress = [&](std::size_t n_running) {
         if (!opt.progress) return;
         const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-        const std::size_t left = total - n_done - n_failed;
+        // After a refusal only the runs in flight are left; the others will not start.
+        const std::size_t left = refused.empty() ? total - n_done - n_failed : n_running;
         std::ostringstream s;
         s << "[" << opt.label << "] " << n_done << "/" << total << " done";
         if (n_cached) s << " (" << n_cached << " cached)";
-        s << ", " << n_failed << " failed, " << n_running << " running, " << format_duration(el) << " elapsed";
-        if (left > 0 && n_ran + n_failed > 0) {
+        s << ", " << n_failed << " failed, " << n_running << " running";
+        if (!refused.empty()) s << ", " << total - n_done - n_failed - n_running << " not started (a summary was refused)";
+        s << ", " << format_duration(el) << " elapsed";
+        if (left > 0 && n_ran > 0) {
             const double mean = ran_wall / std::max<std::size_t>(1, n_ran);
             s << ", ~" << format_duration(mean * left / std::min<std::size_t>(opt.parallel, left)) << " left";
         }
@@ -442,7 +454,7 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
                     io::write_json(r.dir / "done", stamp);
                     ran_wall += wall;
                     ++n_ran;
-                    const std::string no = opt.check ? opt.check(r.summary) : std::string();
+                    const std::string no = refusal(r.summary);
                     if (no.empty()) {
                         r.status = RunStatus::ran;
                         ++n_done;

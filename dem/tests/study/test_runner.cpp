@@ -171,7 +171,13 @@ TEST_CASE("Runner: a summary that check refuses stops the batch, and the run sta
         return s.contains("v") ? std::string() : std::string("no key v");
     };
     opt.check = want_v;
+    std::ostringstream prog;
+    opt.progress = &prog;
     auto res = run_jobs(jobs, opt);
+    CHECK_THAT(prog.str(), Catch::Contains("[runs] 1/5 done, 1 failed, 0 running, 3 not started (a summary was refused)"));
+    const std::string after = prog.str().substr(prog.str().find("no key v"));
+    CHECK_THAT(after, Catch::Contains("3 not started") && !Catch::Contains(" left"));  // nothing more will run
+    opt.progress = nullptr;
     CHECK(res[0].status == RunStatus::ran);
     CHECK(res[1].status == RunStatus::failed);
     CHECK_THAT(res[1].error, Catch::Contains("run 'r1' failed: no key v (the run itself succeeded"));
@@ -195,6 +201,15 @@ TEST_CASE("Runner: a summary that check refuses stops the batch, and the run sta
     CHECK_THAT(res[1].error, Catch::Contains("run 'r1' (cached, ") && Catch::Contains("no key v"));
     for (int i = 2; i < 5; ++i) CHECK(res[i].status == RunStatus::cached);
     CHECK(failure_report(res).rfind("1 of 5 runs failed:", 0) == 0);
+    // A check that throws refuses with the exception's text.
+    opt.check = [](const dem::io::Json& s) -> std::string {
+        (void)s.at("v");  // throws on r1's summary
+        return {};
+    };
+    res = run_jobs(jobs, opt);
+    CHECK(res[0].ok());
+    CHECK(res[1].status == RunStatus::failed);
+    CHECK_THAT(res[1].error, Catch::Contains("the summary check failed: "));
 }
 
 TEST_CASE("Runner: N at a time, timeouts, missing programs, thread setting", "[study][runner]")

@@ -633,9 +633,13 @@ Foam::demCoupling::demCoupling(const fvMesh& mesh)
 
     // The checks that need the restored DEM and the fluid step, at start-up
     // rather than after the first fluid step: the patch against the DEM
-    // clam, and deltaT as a whole number of DEM steps
+    // clam, and a fixed deltaT as a whole number of DEM steps (with
+    // adjustTimeStep the first step's deltaT is not known yet)
     model_->start();
-    subSteps();
+    if (!mesh_.time().controlDict().getOrDefault<bool>("adjustTimeStep", false))
+    {
+        subSteps();
+    }
 
     openFiles();
 
