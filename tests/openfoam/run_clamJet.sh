@@ -25,7 +25,9 @@
 #     1e-9) as the uninterrupted run;
 #   - start-up: a deltaT that is not a whole number of DEM steps, and a
 #     clam placed 10 mm off the mesh's clam patch, stop before the first
-#     time step, naming the cause.
+#     time step, naming the cause;
+#   - 3 processors, two of them without clam faces: the clam force of the
+#     first 3 steps agrees with the serial run's within 1e-6.
 cd "${0%/*}" || exit
 here=$(pwd -P)
 repo=$(cd ../.. && pwd -P)
@@ -97,8 +99,11 @@ for mode in serial parallel; do
         || fail "$mode: $nPvd particles.pvd entries and $nChk checkpoints, expected $(( nSteps + 1 )) (t = 0 and $nSteps writes)"
 done
 
-compare() {  # compare <file> <first col> <last col> <tol> <what>
-    paste <(grep -v '^#' "$run/serial/$1") <(grep -v '^#' "$run/parallel/$1") \
+compare() {  # compare <file> <first col> <last col> <tol> [<run>]: serial against <run> (parallel),
+             # over the steps <run> has
+    local other=${5:-parallel}
+    paste <(grep -v '^#' "$run/serial/$1" | head -n "$(grep -vc '^#' "$run/$other/$1")") \
+          <(grep -v '^#' "$run/$other/$1") \
     | awk -v c0="$2" -v c1="$3" -v tol="$4" '
         function abs(x) { return x < 0 ? -x : x }
         { n++; h = NF / 2
@@ -161,5 +166,20 @@ refused badDeltaT system/caseParameters \
     "is not a whole number of DEM steps"
 refused misplaced constant/demCouplingProperties "s/position    (0 0 0);/position    (0.01 0 0);/" \
     "The clam patch clam is not on the DEM clam"
+
+# A processor without clam faces: three slabs along z, the clam in one of
+# them, for 3 steps. Each processor runs the patch's reductions the same
+# number of times (before session 19 one without faces ran the placement
+# check's at every step, the others once).
+cp -r "$run/mesh" "$run/noFaces"
+sed -i 's/n           (\$nProcs 1 1);/n           (1 1 $nProcs);/' "$run/noFaces/system/decomposeParDict"
+end3=$(awk -v dt="$deltaT" 'BEGIN { printf "%.9g", 3 * dt }')
+(cd "$run/noFaces" && timeout 300 ./Allrun --quick --stage solve --np 3 --end "$end3") > "$run/noFaces.log" 2>&1 \
+    || { tail -n 20 "$run/noFaces.log"; fail "noFaces: the run on 3 processors (see $run/noFaces.log)"; }
+faces=$(for p in "$run"/noFaces/processor*; do
+    awk '$1 == "clam" { c = 1 } c && $1 == "nFaces" { print $2 + 0; exit }' "$p/constant/polyMesh/boundary"; done | xargs)
+grep -qw 0 <<< "$faces" || fail "noFaces: clam faces per processor: $faces (the check needs a processor without)"
+result=$(compare "$loads" 2 4 "$parallelTol" noFaces) || fail "noFaces: serial vs 3 processors, clam force: $result"
+echo "run_clamJet: noFaces: clam faces per processor $faces; serial vs 3 processors, clam force: $result"
 
 echo "run_clamJet: PASSED"
