@@ -212,6 +212,32 @@ TEST_CASE("Runner: a summary that check refuses stops the batch, and the run sta
     CHECK_THAT(res[1].error, Catch::Contains("the summary check failed: "));
 }
 
+TEST_CASE("Runner: after a refused summary the runs in flight finish, and no more start", "[study][runner]")
+{
+    TempDir tmp("check_parallel");
+    const std::string gate = (tmp / "gate").string();
+    std::vector<Job> jobs;
+    // r0: refused at once (and opens the gate); r1: in flight beside it, ends
+    // 0.3 s after the gate opens; r2, r3 and r3's twin (the same key): not started.
+    jobs.push_back(sh_job("r0", "touch " + gate + "\necho '{\"w\": 0}' > summary.json\n"));
+    jobs.push_back(sh_job("r1", "while [ ! -f " + gate + " ]; do sleep 0.05; done\nsleep 0.3\necho '{\"v\": 1}' > summary.json\n"));
+    jobs.push_back(sh_job("r2", "echo '{\"v\": 2}' > summary.json\n"));
+    jobs.push_back(sh_job("r3", "echo '{\"v\": 3}' > summary.json\n"));
+    jobs.push_back(sh_job("r3-twin", jobs[3].input_text));
+    RunnerOptions opt;
+    opt.cache_dir = tmp / "cache";
+    opt.parallel = 2;
+    opt.check = [](const dem::io::Json& s) { return s.contains("v") ? std::string() : std::string("no key v"); };
+    const auto res = run_jobs(jobs, opt);
+    CHECK(res[0].status == RunStatus::failed);
+    CHECK(res[1].status == RunStatus::ran);
+    CHECK(res[1].summary.at("v").as_int() == 1);
+    for (int i = 2; i < 5; ++i) CHECK(res[i].status == RunStatus::skipped);
+    CHECK(res[4].name == "r3-twin");
+    CHECK(!std::filesystem::exists(res[2].dir));  // never started
+    CHECK_THAT(failure_report(res), Catch::StartsWith("1 of 5 runs failed (3 more not started after it):"));
+}
+
 TEST_CASE("Runner: N at a time, timeouts, missing programs, thread setting", "[study][runner]")
 {
     TempDir tmp("parallel");
