@@ -687,14 +687,7 @@ private:
         if (!fail.empty()) throw std::runtime_error("stage '" + stage + "': " + fail);
         std::vector<double> y;
         for (const auto& r : res) {
-            double v = nan_v;
-            try {
-                v = json_at_path(r.summary, R.observable).as_double();
-            } catch (const std::exception& e) {
-                throw std::runtime_error("stage '" + stage + "', run '" + r.name + "' (" + (r.dir / "summary.json").string() +
-                                         "): " + e.what());
-            }
-            y.push_back(v);
+            y.push_back(json_at_path(r.summary, R.observable).as_double());  // ro.check has read it
             if (dirs) dirs->push_back(r.dir);
         }
         return y;

@@ -269,7 +269,7 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
     double ran_wall = 0;
     const std::size_t total = unique.size();
     std::vector<std::size_t> pending;
-    std::string refused;  // the first summary that check refused: no run starts after it
+    bool refused = false;  // check refused a summary: no run starts after it
     // The check's answer; a check that throws refuses with the exception's text.
     const auto refusal = [&opt](const io::Json& summary) -> std::string {
         if (!opt.check) return {};
@@ -292,7 +292,7 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
                     r.error = "run '" + r.name + "' (cached, " + (r.dir / "summary.json").string() + "): " + no + "\n";
                     ++n_failed;
                     if (opt.progress) *opt.progress << r.error << std::flush;
-                    if (refused.empty()) refused = r.error;
+                    refused = true;
                     continue;
                 }
                 r.status = RunStatus::cached;
@@ -314,12 +314,12 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
         if (!opt.progress) return;
         const double el = std::chrono::duration<double>(Clock::now() - t0).count();
         // After a refusal only the runs in flight are left; the others will not start.
-        const std::size_t left = refused.empty() ? total - n_done - n_failed : n_running;
+        const std::size_t left = !refused ? total - n_done - n_failed : n_running;
         std::ostringstream s;
         s << "[" << opt.label << "] " << n_done << "/" << total << " done";
         if (n_cached) s << " (" << n_cached << " cached)";
         s << ", " << n_failed << " failed, " << n_running << " running";
-        if (!refused.empty()) s << ", " << total - n_done - n_failed - n_running << " not started (a summary was refused)";
+        if (refused) s << ", " << total - n_done - n_failed - n_running << " not started (a summary was refused)";
         s << ", " << format_duration(el) << " elapsed";
         if (left > 0 && n_ran > 0) {
             const double mean = ran_wall / std::max<std::size_t>(1, n_ran);
@@ -350,8 +350,8 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
 
     std::size_t next = 0;
     bool finished = false;  // a run ended since the last progress line
-    while ((refused.empty() && next < pending.size()) || !running.empty()) {
-        while (refused.empty() && next < pending.size() && static_cast<int>(running.size()) < opt.parallel) {
+    while ((!refused && next < pending.size()) || !running.empty()) {
+        while (!refused && next < pending.size() && static_cast<int>(running.size()) < opt.parallel) {
             const std::size_t i = pending[next++];
             RunResult& r = results[i];
             const Job& job = jobs[i];
@@ -460,7 +460,7 @@ std::vector<RunResult> run_jobs(const std::vector<Job>& jobs, const RunnerOption
                         ++n_done;
                     } else {
                         fail(r, no + " (the run itself succeeded and stays cached)");
-                        if (refused.empty()) refused = r.error;
+                        refused = true;
                     }
                 }
             }

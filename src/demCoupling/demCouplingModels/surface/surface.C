@@ -133,6 +133,23 @@ Foam::demCouplingModels::surface::surface
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::demCouplingModels::surface::assignFaces()
+{
+    const fvPatch& patch = mesh_.boundary()[patchi_];
+    if (patch.size())
+    {
+        dem_.assign
+        (
+            reinterpret_cast<const scalar*>(patch.Cf().cdata()),
+            std::size_t(patch.size()),
+            nearest_
+        );
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::demCouplingModels::surface::start()
@@ -140,17 +157,9 @@ void Foam::demCouplingModels::surface::start()
     const fvPatch& patch = mesh_.boundary()[patchi_];
     const vectorField& Cf = patch.Cf();
 
-    // The faces' nearest particles; setLoads() reassigns them when the
-    // particles have moved (an unchanged state keeps this assignment)
-    if (patch.size())
-    {
-        dem_.assign
-        (
-            reinterpret_cast<const scalar*>(Cf.cdata()),
-            std::size_t(patch.size()),
-            nearest_
-        );
-    }
+    // The faces' nearest particles (setLoads() assigns them again, which
+    // keeps this assignment until the particles move)
+    assignFaces();
 
     // How far the faces are from their particles: a check that the patch
     // (snappyHexMesh) and the DEM clam are placed alike
@@ -241,14 +250,9 @@ void Foam::demCouplingModels::surface::setLoads()
     scalar* scales = couple + 3*nSurf;
     scalar* integrals = scales + 2;
 
+    assignFaces();
     if (patch.size())
     {
-        dem_.assign
-        (
-            reinterpret_cast<const scalar*>(Cf.cdata()),
-            std::size_t(patch.size()),
-            nearest_
-        );
         dem_.accumulate
         (
             reinterpret_cast<const scalar*>(Cf.cdata()),

@@ -137,6 +137,13 @@ class surface
         std::vector<std::size_t> nearest_;
 
 
+    // Private Member Functions
+
+        //- Assign this processor's patch faces to their nearest surface
+        //  particles (nearest_; unchanged while the particles stay put)
+        void assignFaces();
+
+
 public:
 
     //- Runtime type information
