@@ -81,7 +81,7 @@ fi
 clamdem drop "$run/drop_neg.yaml" --output "$run/neg" > "$run/log.drop_neg" 2>&1
 rc=$?
 kept=$(sed -n 's/.*is refused: \([^ ]*refused_case.yaml\):\([0-9]*\): .*/\1:\2/p' "$run/log.drop_neg")
-if [ "$rc" -eq 3 ] && grep -q "drop_neg.yaml:[0-9]*: physics: with this override" "$run/log.drop_neg" && [ -n "$kept" ] \
+if [ "$rc" -eq 3 ] && grep -q "drop_neg.yaml:$(grep -n '^physics:' "$run/drop_neg.yaml" | cut -d: -f1): physics: with this override" "$run/log.drop_neg" && [ -n "$kept" ] \
     && sed -n "${kept##*:}p" "${kept%:*}" | grep -q "normal_strength: -5"; then
     echo "ok   an override out of range is refused at drop_neg.yaml's physics and at ${kept#"$run"/}"
 else

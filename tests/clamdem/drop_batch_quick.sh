@@ -66,7 +66,7 @@ grep -q "4 drops (4 cached, 0 failed)" "$run/log.batch2" && echo "ok   second ca
 sed 's|^base: .*|base: drop_neg.yaml|; s|^output: .*|output: results_neg|' "$run/batch.yaml" > "$run/batch_neg.yaml"
 clamdem drop-batch "$run/batch_neg.yaml" > "$run/log.batch_neg" 2>&1
 rc=$?
-if [ "$rc" -eq 3 ] && grep -q "drop_neg.yaml:[0-9]*: physics: with this override" "$run/log.batch_neg" \
+if [ "$rc" -eq 3 ] && grep -q "drop_neg.yaml:$(grep -n '^physics:' "$run/drop_neg.yaml" | cut -d: -f1): physics: with this override" "$run/log.batch_neg" \
     && grep -q "normal_strength: value -5 is outside" "$run/log.batch_neg" && [ ! -d "$run/results_neg/cache" ]; then
     echo "ok   a base with a refused physics override stops the batch before any drop (exit 3)"
 else

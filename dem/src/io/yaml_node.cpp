@@ -50,8 +50,8 @@ YamlNode YamlNode::parse(const std::string& text, const std::string& name)
 
 std::string YamlNode::where() const
 {
-    const auto m = node_.Mark();
-    return file_ + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : "") + ": " + (path_.empty() ? "(top)" : path_);
+    const int line = key_line_ >= 0 ? key_line_ : node_.Mark().line;
+    return file_ + (line >= 0 ? ":" + std::to_string(line + 1) : "") + ": " + (path_.empty() ? "(top)" : path_);
 }
 
 void YamlNode::fail(const std::string& msg) const { throw InputError(where() + ": " + msg); }
@@ -63,7 +63,15 @@ bool YamlNode::has(const std::string& key) const
 
 YamlNode YamlNode::child(const std::string& key) const
 {
-    return YamlNode(file_, node_[key], path_.empty() ? key : path_ + "." + key);
+    YAML::Node value = node_[key];
+    int key_line = -1;
+    if (value.IsMap() || value.IsSequence())
+        for (const auto& kv : node_)
+            if (kv.first.IsScalar() && kv.first.Scalar() == key) {
+                key_line = kv.first.Mark().line;
+                break;
+            }
+    return YamlNode(file_, value, path_.empty() ? key : path_ + "." + key, key_line);
 }
 
 YamlNode YamlNode::item(std::size_t i) const

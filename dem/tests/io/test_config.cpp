@@ -128,12 +128,12 @@ TEST_CASE("Bad case files give errors with file, line and key", "[io][config]")
         CHECK_THAT(z, Catch::Contains("counts[1]: value 0 is outside the accepted range [1, 1e+06]"));
         const auto e = err(replace(good, "  blocks:\n    - {material: shell, radius: 0.6e-3, spacing: 1.2e-3, origin: [0, 0, 1e-3], counts: [2, 2, 2]}",
                                    "  blocks: []"));
-        CHECK_THAT(e, Catch::Contains(":8: particles: the case defines no particles"));  // a block map: its first line
+        CHECK_THAT(e, Catch::Contains(":7: particles: the case defines no particles"));  // the line of `particles:`
     }
     SECTION("a missing interaction, and one given twice")
     {
         const auto m = err(replace(good, "  - {pair: [shell, steel], restitution: 0.28, static_friction: 0.62, rolling_friction: 0.16}\n", ""));
-        CHECK_THAT(m, Catch::Contains(":5: interactions: no entry for the material pair [shell, steel] (particle on wall)"));
+        CHECK_THAT(m, Catch::Contains(":4: interactions: no entry for the material pair [shell, steel] (particle on wall)"));
         const auto d = err(replace(good, "interactions:\n", "interactions:\n  - {pair: [shell, shell], restitution: 0.3, static_friction: 0.4, rolling_friction: 0.2}\n"));
         CHECK_THAT(d, Catch::Contains(":6:") && Catch::Contains("interactions[1]: the pair [shell, shell] is given twice"));
     }
@@ -201,4 +201,19 @@ TEST_CASE("YamlNode: typed reads name the file, line and key path", "[io][config
     CHECK_THROWS_WITH(y.child("m").choice({"x", "w"}), Catch::Contains("in.yaml:4: m: 'text' is not accepted; valid: x, w"));
     CHECK_THROWS_WITH(y.required("q"), Catch::Contains("in.yaml:1: (top): missing required key 'q'"));
     CHECK_THROWS_WITH(y.keys({"a", "b", "n"}), Catch::Contains("in.yaml:4: m: unknown key 'm'; valid keys: a, b, n"));
+}
+
+TEST_CASE("YamlNode: a block mapping or list is named at its key's line", "[io][config]")
+{
+    // yaml-cpp marks a block mapping at its first key: without the key's line
+    // an error about `physics` would name line 3, the line of `bonds:`.
+    const auto y = io::YamlNode::parse("# comment\nphysics:\n  bonds:\n    - 1\n    - x\nflow: {k: 1}\n", "in.yaml");
+    CHECK_THROWS_WITH(y.child("physics").required("model"),
+                      Catch::Contains("in.yaml:2: physics: missing required key 'model'"));
+    CHECK_THROWS_WITH(y.child("physics").child("bonds").str(), Catch::Contains("in.yaml:3: physics.bonds: expected a text value"));
+    // Items and scalars keep their own line.
+    CHECK_THROWS_WITH(y.child("physics").child("bonds").item(1).num(), Catch::Contains("in.yaml:5: physics.bonds[1]: expected a number"));
+    CHECK_THROWS_WITH(y.child("flow").required("q"), Catch::Contains("in.yaml:6: flow: missing required key 'q'"));
+    CHECK_THROWS_WITH(y.child("flow").child("k").str().empty() ? 0 : y.child("flow").child("k").integer(2, 3),
+                      Catch::Contains("in.yaml:6: flow.k: value 1 is outside"));
 }

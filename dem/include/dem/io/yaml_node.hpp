@@ -26,8 +26,10 @@ void check_unique_keys(const YAML::Node& node, const std::string& file, const st
 
 class YamlNode {
 public:
-    YamlNode(std::string file, YAML::Node node, std::string path = "")
-        : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)) {}
+    /// `key_line`: the 0-based line of the key that names this node in its
+    /// parent, or -1 (then the node's own line is used).
+    YamlNode(std::string file, YAML::Node node, std::string path = "", int key_line = -1)
+        : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)), key_line_(key_line) {}
 
     /// Loads a file; syntax errors name the file and line.
     static YamlNode load(const std::filesystem::path& file);
@@ -37,7 +39,10 @@ public:
     const std::string& file() const { return file_; }
     const std::string& path() const { return path_; }
     YAML::Node& node() const { return node_; }
-    /// "file:line: key.path".
+    /// "file:line: key.path". The line is that of the node's value, except
+    /// for a mapping or a list given under a key: that key's line (yaml-cpp
+    /// puts a block mapping at its first key, so an error about the section
+    /// `physics:` would otherwise name the line of the key below it).
     std::string where() const;
     [[noreturn]] void fail(const std::string& msg) const;
 
@@ -80,6 +85,7 @@ private:
     std::string file_;
     mutable YAML::Node node_;  // handles share the document
     std::string path_;
+    int key_line_ = -1;
 };
 
 }  // namespace dem::io
