@@ -90,7 +90,8 @@ void append_number(std::string& out, double v) {
         return;
     }
     char buf[40];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+    // The shortest text that reads back as the same double.
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
     out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }
 
@@ -318,9 +319,12 @@ CsvRecords::CsvRecords(const fs::path& path) : path_(path) {
     rows_ = read_rows(path, lines_);
     if (rows_.empty()) throw IoError(path.string() + ": no header line");
     header_ = std::move(rows_.front());
+    header_line_ = lines_.front();
     rows_.erase(rows_.begin());
     lines_.erase(lines_.begin());
 }
+
+std::string CsvRecords::header_where() const { return path_.string() + ":" + std::to_string(header_line_); }
 
 bool CsvRecords::has(std::string_view column) const {
     for (const auto& h : header_) {

@@ -90,7 +90,9 @@ std::string render_path(const std::vector<PathStep>& path) {
 
 void format_double(std::string& out, double d) {
     char buf[40];
-    const auto r = std::to_chars(buf, buf + sizeof buf, d, std::chars_format::general, 17);
+    // The shortest text that reads back as the same double (0.1, not
+    // 0.10000000000000001).
+    const auto r = std::to_chars(buf, buf + sizeof buf, d);
     std::string_view s(buf, static_cast<std::size_t>(r.ptr - buf));
     out += s;
     // Keep the value a double when read back ("1" would become an integer).

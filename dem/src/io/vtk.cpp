@@ -118,7 +118,9 @@ std::string xml_unescape(std::string_view s) {
 
 std::string format_double(double d) {
     char buf[40];
-    const auto r = std::to_chars(buf, buf + sizeof buf, d, std::chars_format::general, 17);
+    // The shortest text that reads back as the same double (0.1, not
+    // 0.10000000000000001).
+    const auto r = std::to_chars(buf, buf + sizeof buf, d);
     return std::string(buf, static_cast<std::size_t>(r.ptr - buf));
 }
 

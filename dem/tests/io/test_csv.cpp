@@ -38,13 +38,13 @@ TEST_CASE("CsvSeries writes a header and exact rows", "[io]") {
         s.row(std::vector<double>{2.0, std::nan(""), std::numeric_limits<double>::infinity()});
     }
     CHECK(slurp(p) == "time_s,energy_J,count\n"
-                      "0,0.10000000000000001,3\n"
-                      "9.9999999999999995e-08,0.33333333333333331,-2.5\n"
+                      "0,0.1,3\n"
+                      "1e-07,0.3333333333333333,-2.5\n"
                       "2,nan,inf\n");
     const CsvTable t = read_csv_numeric(p);
     CHECK(t.header == std::vector<std::string>{"time_s", "energy_J", "count"});
     REQUIRE(t.rows.size() == 3);
-    CHECK(t.rows[1][1] == third); // 17 digits: bit-exact
+    CHECK(t.rows[1][1] == third); // the shortest round-trip text: bit-exact
     CHECK(t.rows[0][1] == 0.1);
     CHECK(std::isnan(t.rows[2][1]));
     CHECK(t.column("time_s") == std::vector<double>{0.0, 1e-7, 2.0});

@@ -85,8 +85,14 @@ TEST_CASE("Json number formatting", "[io]") {
     CHECK(Json(1.0).dump() == "1.0");
     CHECK(Json(-0.0).dump() == "-0.0");
     CHECK(Json(1).dump() == "1");
-    CHECK(Json(0.1).dump() == "0.10000000000000001"); // 17 significant digits
-    CHECK(Json(1e300).dump() == "1.0000000000000001e+300");
+    // The shortest text that reads back as the same double.
+    CHECK(Json(0.1).dump() == "0.1");
+    CHECK(Json(1e300).dump() == "1e+300");
+    CHECK(Json(1.0 / 3.0).dump() == "0.3333333333333333");
+    CHECK(Json(0.1 + 0.2).dump() == "0.30000000000000004");
+    CHECK(Json(1e5).dump() == "1e+05");  // the shorter of 1e+05 and 100000
+    for (const double d : {0.1 + 0.2, 1.0 / 3.0, 1e-7 * 3, 6.02214076e23, -2.5e-300, 5e-324})
+        CHECK(parse_json(Json(d).dump(), "t").as_double() == d);
     CHECK(parse_json("1.0", "t").is_integer() == false);
     CHECK(parse_json("-12", "t").as_int() == -12);
     // Beyond int64: kept as a double rather than failing.

@@ -311,7 +311,7 @@ TEST_CASE("PvdSeries lists datasets in order and resumes", "[io]") {
         s.add(0.2, "vtk/p_3.vtp");
     }
     CHECK(entries_of().size() == 3);
-    CHECK(entries_of().back() == std::pair<std::string, std::string>{"0.20000000000000001", "vtk/p_3.vtp"});
+    CHECK(entries_of().back() == std::pair<std::string, std::string>{"0.2", "vtk/p_3.vtp"});
 
     {
         PvdSeries s(pvd); // a fresh run starts over

@@ -78,8 +78,8 @@ public:
     std::size_t size() const;
 
     /// Serialises. indent > 0 pretty-prints with that many spaces per level;
-    /// indent <= 0 gives one compact line. Doubles use 17 significant digits
-    /// (exact round trip) and always carry '.' or an exponent, so they read
+    /// indent <= 0 gives one compact line. Doubles use the shortest text that
+    /// reads back as the same double (0.1, 1e-07: an exact round trip) and always carry '.' or an exponent, so they read
     /// back as doubles. Throws IoError naming the key path (e.g.
     /// `$.run.energy[3]`) on NaN or Inf, which JSON cannot represent.
     std::string dump(int indent = 2) const;
