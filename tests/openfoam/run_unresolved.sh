@@ -20,10 +20,12 @@
 #      independently of the C++);
 #    - the velocity has converged: it changed by less than 0.1 % over the
 #      last 50 ms;
-#    - input guards: a misspelt keyword (top level, unresolvedCoeffs), a
-#      misspelt demStart value and a restart whose DEM checkpoints are gone
-#      are refused at start-up; the
-#      tutorial's Allrun stops on a mesh that fails checkMesh.
+#    - input guards: a misspelt keyword (top level, unresolvedCoeffs,
+#      dividedCoeffs), a misspelt demStart value and a restart whose DEM
+#      checkpoints are gone are refused at start-up; the
+#      tutorial's Allrun stops on a mesh that fails checkMesh;
+#    - a start over from t = 0 after an edit of the particle file builds
+#      the DEM from the file, not from the first run's 0.bin.
 # 2. packedBed: water (nu = 1e-6 m2/s) at a superficial 0.01 m/s through a
 #    fixed simple-cubic bed of 1 mm spheres (void fraction 1 - pi/6),
 #    two-way, Gidaspow (Ergun branch), divided void fraction, serial and on
@@ -36,6 +38,9 @@
 #    - momentum: the fluid's loss sum rho V (Ksl U - KslUs) equals the drag
 #      on the particles every step, relative defect <= 1e-12;
 #    - serial and 2 ranks: pressure drop and bed force within 1e-6 relative;
+#      also with voidFraction centre, whose points lie on the processor
+#      boundary (2 steps: bed force and smallest void fraction);
+#    - a restart after the particle file's `fixed` column changed is refused;
 #    - the same bed with explicit momentum exchange (serial): Ergun within
 #      5 %, momentum defect <= 1e-12.
 # Exits non-zero with a message on the first failure.
@@ -195,6 +200,27 @@ for f in "$g/dem/particles.pvd" "$g/dem/bonds.pvd"; do
 done
 echo "run_unresolved: DEM series on the fluid's times (also after demStart initial at 0.1 s:" \
     "$(grep -c '<DataSet' "$g/dem/particles.pvd") frames from 0.1 s)"
+# A misspelt keyword in the selected void fraction model's dictionary
+# (dividedCoeffs { divison 6; } kept the default of 4 divisions).
+rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
+sed -i 's/^\( *\)voidFraction \+centre;/\1voidFraction divided;\n\1dividedCoeffs { divison 6; }/' "$g/constant/demCouplingProperties"
+grep -q "dividedCoeffs { divison 6; }" "$g/constant/demCouplingProperties" || fail "cannot set dividedCoeffs"
+refused "$g" "Unknown keyword divison (line" "a misspelt keyword in dividedCoeffs"
+# Starting over from t = 0 after an edit of the DEM case: the checkpoint 0.bin
+# the first run wrote is its initial state, so the DEM is built again from
+# the edited particle file (it resumed from 0.bin, and the edit was lost).
+# The edit: the sphere starts at vz = -0.02 m/s, which particles.dat's first
+# row shows (its velocity at the start of the first step).
+rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
+[ -f "$g/dem/checkpoints/0.bin" ] || fail "the settling run wrote no dem/checkpoints/0.bin"
+sed -i 's/^endTime .*/endTime         0.002;/' "$g/system/controlDict"
+sed -i '1s/$/,vx,vy,vz/; 2,$s/$/,0,0,-0.02/' "$g/constant/dem/sphere.csv"
+runIn "$g" log.demPimpleFoam demPimpleFoam
+grep -q "0.bin\" is the DEM's initial state (step 0): the DEM starts again from its case files" "$g/log.demPimpleFoam" \
+    || { tail -n 30 "$g/log.demPimpleFoam" >&2; fail "a start over from 0: the DEM did not start from its case files"; }
+vz0=$(grep -v '^#' "$g/postProcessing/demCoupling/0/particles.dat" | head -n 1 | awk '{ print $5 }')
+awk -v v="$vz0" 'BEGIN { exit !(v == -0.02) }' || fail "a start over from 0: the first vz is $vz0 m/s, not the edited -0.02"
+echo "run_unresolved: a start over from 0 builds the DEM from its edited files (first vz $vz0 m/s)"
 # A mesh that blockMesh makes and checkMesh fails (checkMesh itself exits 0):
 # the tutorial's Allrun stops before the solver.
 rm -rf "$g" && cp -r "$cases/settlingSphere" "$g"
@@ -221,6 +247,36 @@ grep -q "explicit momentum exchange" "$run/bedExplicit/log.demPimpleFoam" || fai
 runIn "$run/bedParallel" log.decomposePar decomposePar
 runIn "$run/bedParallel" log.demPimpleFoam mpirun -np 2 --oversubscribe demPimpleFoam -parallel
 grep -q "nProcs : 2" "$run/bedParallel/log.demPimpleFoam" || fail "the bed did not run on 2 ranks"
+# A restart whose held particles are not those of the checkpoint (the
+# particle file's `fixed` column edited since): refused, since the DEM
+# would hold the checkpoint's particles and report the reaction of others.
+rm -rf "$g" && cp -r "$run/bedSerial" "$g"
+sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"
+sed -i '2s/,1$/,0/' "$g/constant/dem/bed.csv"
+grep -q ",0$" "$g/constant/dem/bed.csv" || fail "cannot free a bed particle"
+refused "$g" "the checkpoint holds 320 particles fixed, the holder in demCouplingProperties selects 319" \
+    "a restart with a changed holder"
+# voidFraction centre with the bed's centres on the processor boundary
+# (z = 20 mm, on cell faces): each point counts on one rank only. Before,
+# both ranks counted it: 16 cells clipped, a bed force 73 % too high.
+# Two steps suffice: the first void fraction shows it.
+for c in bedCentreSerial bedCentreParallel; do
+    cp -r "$run/bedSerial" "$run/$c"
+    rm -rf "$run/$c"/0.0* "$run/$c/postProcessing" "$run/$c/dem" "$run/$c"/log.*
+    sed -i 's/^\( *voidFraction \+\)divided;/\1centre;/' "$run/$c/constant/demCouplingProperties"
+    sed -i 's/^endTime .*/endTime         0.002;/' "$run/$c/system/controlDict"
+    grep -q "voidFraction *centre;" "$run/$c/constant/demCouplingProperties" || fail "cannot set voidFraction centre"
+done
+runIn "$run/bedCentreSerial" log.demPimpleFoam demPimpleFoam
+runIn "$run/bedCentreParallel" log.decomposePar decomposePar
+runIn "$run/bedCentreParallel" log.demPimpleFoam mpirun -np 2 --oversubscribe demPimpleFoam -parallel
+grep -q "clipped" "$run/bedCentreParallel/log.demPimpleFoam" && fail "centre void fraction on 2 ranks: cells clipped"
+paste <(lastRow "$run/bedCentreSerial/postProcessing/demCoupling/0/particles.dat") \
+      <(lastRow "$run/bedCentreParallel/postProcessing/demCoupling/0/particles.dat") \
+    | awk -v tol="$parallelTol" 'function rel(a, b) { d = (a - b) / b; return d < 0 ? -d : d }
+        { printf "run_unresolved: centre void fraction, serial vs 2 ranks: force on the bed %.6g N vs %.6g N, smallest void fraction %.6g vs %.6g\n", $11, $24, $12, $25
+          exit !(rel($24, $11) <= tol && rel($25, $12) <= tol && $2 == $15) }' \
+    || fail "centre void fraction: serial and 2 ranks differ"
 
 bedFigures() {  # bedFigures <case>: dpBed[Pa/m] dpChannel[Pa] Fz[N] maxDefect
     local c=$1

@@ -7,7 +7,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -67,6 +69,21 @@ void read_particles_file(const Ctx& c, const std::filesystem::path& file, double
     std::map<Id, std::string> first_row;  // id -> file:line, for duplicates
     for (const char* need : {"id", "material", "x", "y", "z", "radius"})
         if (!rows.has(need)) c.fail("particle file " + file.string() + " has no column '" + need + "'");
+    // Every column is one this reader knows (a misspelt `contact_radus`
+    // would otherwise be dropped, and the particle get the default), and
+    // the velocity is all three components or none.
+    static const char* const known[] = {"id",     "material", "x",      "y",      "z",     "radius", "contact_radius",
+                                        "vx",     "vy",       "vz",     "region", "fixed", "body"};
+    for (const std::string& h : rows.header())
+        if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return h == k; }) == std::end(known)) {
+            std::string list;
+            for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+            throw InputError(rows.header_where() + ": unknown column '" + h + "'; valid columns: " + list);
+        }
+    const int n_v = rows.has("vx") + rows.has("vy") + rows.has("vz");
+    if (n_v != 0 && n_v != 3)
+        throw InputError(rows.header_where() + ": the velocity needs all three columns vx, vy, vz (the header has "
+                         + std::to_string(n_v) + " of them)");
     for (std::size_t r = 0; r < rows.size(); ++r) {
         const std::string here = rows.where(r);
         // Every number finite: a NaN or inf here would stop the run later,

@@ -384,6 +384,34 @@ void Simulation::read_checkpoint(const std::filesystem::path& file)
     read_checkpoint(file, std::cerr);
 }
 
+namespace {
+
+// The magic, checked with a message for another format version.
+void read_magic(In& in)
+{
+    char m[8];
+    if (in.s.read(m, 8) && std::memcmp(m, magic, 7) == 0 && m[7] != magic[7])
+        throw InputError(in.file + ": checkpoint format version " + std::string(1, m[7]) + ", this clamdem reads version "
+                         + std::string(1, magic[7]) + "; rerun from the start");
+    if (!in.s || std::memcmp(m, magic, 8) != 0) throw InputError(in.file + ": not a clamdem checkpoint (bad magic)");
+}
+
+}  // namespace
+
+Simulation::CheckpointHeader Simulation::read_checkpoint_header(const std::filesystem::path& file)
+{
+    std::ifstream f(file, std::ios::binary);
+    if (!f) throw InputError(file.string() + ": cannot open checkpoint");
+    char head[8 + sizeof(double) + sizeof(long)];
+    f.read(head, sizeof head);
+    In in{std::istringstream(std::string(head, static_cast<std::size_t>(f.gcount()))), file.string()};
+    read_magic(in);
+    CheckpointHeader h;
+    h.time = in.get<double>();
+    h.step = in.get<long>();
+    return h;
+}
+
 void Simulation::read_checkpoint(const std::filesystem::path& file, std::ostream& warnings)
 {
     if (!initialised_) initialise();
@@ -393,12 +421,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file, std::ostream
     buf << f.rdbuf();
     const std::string bytes = buf.str();
     In in{std::istringstream(bytes), file.string()};
-    char m[8];
-    if (in.s.read(m, 8) && std::memcmp(m, magic, 7) == 0 && m[7] != magic[7])
-        throw InputError(file.string() + ": checkpoint format version " + std::string(1, m[7]) + ", this clamdem reads version "
-                         + std::string(1, magic[7]) + "; rerun from the start");
-    if (!in.s || std::memcmp(m, magic, 8) != 0)
-        throw InputError(file.string() + ": not a clamdem checkpoint (bad magic)");
+    read_magic(in);
     const double time = in.get<double>();
     const long step = in.get<long>();
     const bool bonds_formed = in.get<std::uint8_t>() != 0;

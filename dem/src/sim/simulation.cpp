@@ -142,10 +142,29 @@ void Simulation::initialise()
     check_time_step();  // once: create_bonds() checks only after initialisation
     initialised_ = true;
     rebuild_lists();
+    check_coincident();
     compute_forces(false);
     check_finite();
     mech0_ = mechanical_energy();
     phase_times_ = PhaseTimes{};  // the steps' phases only
+}
+
+void Simulation::check_coincident() const
+{
+    // Two centres at one point have no contact normal: the first force
+    // would be 0/0. Any pair that close is among the neighbour pairs.
+    for (const Pair& p : pairs_) {
+        const Vec3 d = particles.x[p.j] - particles.x[p.i];
+        const double r = std::min(particles.radius[p.i], particles.radius[p.j]);
+        if (d.norm() <= 1e-9 * r) {
+            std::ostringstream m;
+            m << "particles " << particles.id[p.i] << " and " << particles.id[p.j] << " (materials '"
+              << materials[particles.material[p.i]].name << "', '" << materials[particles.material[p.j]].name
+              << "') have their centres at one point (" << particles.x[p.i].x() << ", " << particles.x[p.i].y() << ", "
+              << particles.x[p.i].z() << ") m, " << d.norm() << " m apart: a particle given twice?";
+            throw InputError(m.str());
+        }
+    }
 }
 
 std::size_t Simulation::create_bonds()

@@ -181,6 +181,26 @@ TEST_CASE("Bad particle files give errors with file, line and column", "[io][con
                    && Catch::Contains("clamdem_cfg_particles.csv:2)"));
     CHECK_THAT(err("1,shell,0,0,0.001,0.0006,0.0001,0,0,-1\n" + b),
                Catch::Contains("clamdem_cfg_particles.csv:2: column 'contact_radius': 0.0001 m must be >= the radius 0.0006 m"));
+    // Two centres at one point: named, not a 0/0 force.
+    CHECK_THAT(err("1,shell,0,0,0.001,0.0006,0.00066,0,0,-1\n3,shell,0,0,0.001,0.0006,0.00066,0,0,-1\n" + b),
+               Catch::Contains("particles 1 and 3 (materials 'shell', 'shell') have their centres at one point (0, 0, 0.001) m"));
+    // The header: a column this reader does not know, or a partial velocity,
+    // would drop values silently.
+    auto header_err = [&](const std::string& header, const std::string& row) {
+        std::ofstream(dir / "clamdem_cfg_particles.csv") << "# comment\n" << header << "\n" << row << "\n";
+        Simulation s;
+        try {
+            io::load_case(write(with_file), s);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    CHECK_THAT(header_err("id,material,x,y,z,radius,contact_radus", "1,shell,0,0,0.001,0.0006,0.00066"),
+               Catch::Contains("clamdem_cfg_particles.csv:2: unknown column 'contact_radus'; valid columns: id, material, x, y, z, radius, contact_radius, vx, vy, vz, region, fixed, body"));
+    CHECK_THAT(header_err("id,material,x,y,z,radius,vz", "1,shell,0,0,0.001,0.0006,-3"),
+               Catch::Contains("clamdem_cfg_particles.csv:2: the velocity needs all three columns vx, vy, vz (the header has 1 of them)"));
+    CHECK(header_err("id,material,x,y,z,radius,vx,vy,vz,region,fixed,body", "1,shell,0,0,0.001,0.0006,0,0,-3,2,0,1") == "no error");
     std::filesystem::remove(dir / "clamdem_cfg_particles.csv");
     Simulation s;
     CHECK_THROWS_WITH(io::load_case(write(with_file), s),

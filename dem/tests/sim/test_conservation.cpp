@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <omp.h>
 #include <random>
@@ -447,6 +448,18 @@ TEST_CASE("A run restarted from a checkpoint ends in the same state, to the bit"
     rest.initialise();
     rest.read_checkpoint(file);
     CHECK(rest.step_index() == 4000);
+    // The header alone gives the time and step (the coupling's test for an
+    // initial state); a file that is not a checkpoint is named.
+    const auto head = Simulation::read_checkpoint_header(file);
+    CHECK(head.step == 4000);
+    CHECK(head.time == rest.time());
+    CHECK(head.time > 0);
+    {
+        const auto junk = std::filesystem::temp_directory_path() / "clamdem_test_not_a_checkpoint.bin";
+        std::ofstream(junk) << "CLAMDEM";
+        CHECK_THROWS_WITH(Simulation::read_checkpoint_header(junk), Catch::Contains("not a clamdem checkpoint"));
+        std::filesystem::remove(junk);
+    }
 
     for (int k = 0; k < 4000; ++k) rest.step();
     bool same = true;

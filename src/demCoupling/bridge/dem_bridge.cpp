@@ -471,8 +471,31 @@ void DemBridge::read_checkpoint(const std::string& file, bool warn)
     } catch (const std::exception& e) {
         throw std::runtime_error(std::string("DEM restart: ") + e.what());
     }
+    // The holder's particles come from demCouplingProperties, the flags
+    // from the checkpoint: a holder changed since would hold the one set
+    // and report the reaction of the other.
+    const auto& fixed = impl_->sim.particles.fixed;
+    const auto held = static_cast<std::size_t>(std::count_if(fixed.begin(), fixed.end(), [](std::uint8_t f) { return f != 0; }));
+    bool same = held == impl_->fixed.size();
+    for (std::size_t k = 0; same && k < impl_->fixed.size(); ++k) same = fixed[impl_->fixed[k]] != 0;
+    if (!same)
+        throw std::runtime_error("DEM restart: " + file + ": the checkpoint holds " + std::to_string(held)
+                                 + " particles fixed, the holder in demCouplingProperties selects "
+                                 + std::to_string(impl_->fixed.size())
+                                 + (held == impl_->fixed.size() ? " others" : "")
+                                 + ": the holder was changed after the checkpoint was written. Restore it, or start"
+                                   " again from the initial time");
     impl_->located_x.clear();
     impl_->checked_dt = 0;  // the intact bonds may differ: check the step again
+}
+
+long DemBridge::checkpoint_step(const std::string& file)
+{
+    try {
+        return dem::Simulation::read_checkpoint_header(file).step;
+    } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("DEM restart: ") + e.what());
+    }
 }
 
 }  // namespace clamfoam

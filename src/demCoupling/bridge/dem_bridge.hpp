@@ -148,8 +148,12 @@ public:
     void write_checkpoint(const std::string& file) const;
     /// Restores a checkpoint (Simulation::read_checkpoint); `warn` false
     /// drops its warnings of changed parameters (the ranks but one of a
-    /// parallel run).
+    /// parallel run). Refused (std::runtime_error) when the checkpoint's
+    /// held particles are not those the holder selects now.
     void read_checkpoint(const std::string& file, bool warn = true);
+    /// The DEM step count of a checkpoint, from its header (0: the state
+    /// a start wrote before any step).
+    static long checkpoint_step(const std::string& file);
 
 private:
     struct Impl;

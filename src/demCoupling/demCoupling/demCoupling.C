@@ -241,7 +241,30 @@ void Foam::demCoupling::restartDem()
 
     bool resume = false;
 
+    // A checkpoint of step 0 is the state a start wrote before the DEM's
+    // first step: it holds nothing the case files do not, and edits of them
+    // since (a particle moved, the holder or placement changed) must take
+    // effect, so the DEM starts from them again
+    bool initialState = false;
     if (isFile(checkpoint))
+    {
+        try
+        {
+            initialState = clamfoam::DemBridge::checkpoint_step(checkpoint) == 0;
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << e.what() << exit(FatalError);
+        }
+    }
+
+    if (initialState)
+    {
+        Info<< "demCoupling: " << checkpoint << " is the DEM's initial state"
+            << " (step 0): the DEM starts again from its case files" << endl;
+    }
+    else if (isFile(checkpoint))
     {
         try
         {

@@ -58,8 +58,12 @@ Description
     dem/particles.pvd and dem/bonds.pvd (files vtk/particles_\<time\>.vtp
     and vtk/bonds_\<time\>.vtp), dem/breaks.csv and the checkpoint
     dem/checkpoints/\<time\>.bin. A run started from a
-    time with a checkpoint continues the DEM from it. The log gets a timing
-    breakdown (fluid, DEM, coupling).
+    time with a checkpoint continues the DEM from it, except from the
+    checkpoint a start wrote before the DEM's first step (step 0, e.g.
+    0.bin): that is the case files' state, and the DEM is built from them
+    again, so that their edits take effect when a run starts over. A
+    checkpoint whose fixed particles are not those the holder selects now
+    is refused. The log gets a timing breakdown (fluid, DEM, coupling).
 
     Without constant/demCouplingProperties, or with \c active \c false, the
     object does nothing and the solver is pimpleFoam.

@@ -37,7 +37,8 @@ public:
     CsvSeries(CsvSeries&& other) noexcept;
     CsvSeries& operator=(CsvSeries&&) = delete;
 
-    /// Appends one row of columns().size() values, 17 significant digits each.
+    /// Appends one row of columns().size() values, each as the shortest text
+    /// that reads back as the same double (exact round trip).
     /// NaN and Inf are written as nan/inf/-inf, which numpy and pandas read.
     void row(const double* values);
     /// As above; throws IoError if the count differs from the column count.
@@ -108,11 +109,15 @@ public:
     double number(std::size_t row, std::string_view column) const;
     /// "file:line" of a data row, for messages.
     std::string where(std::size_t row) const;
+    /// The column names, and "file:line" of the header.
+    const std::vector<std::string>& header() const { return header_; }
+    std::string header_where() const;
 
 private:
     std::size_t index(std::string_view column) const;
     std::filesystem::path path_;
     std::vector<std::string> header_;
+    std::size_t header_line_ = 0;
     std::vector<std::vector<std::string>> rows_;
     std::vector<std::size_t> lines_;
 };

@@ -270,6 +270,14 @@ public:
     /// parallel run shows them from one rank).
     void read_checkpoint(const std::filesystem::path& file, std::ostream& warnings);
 
+    /// The DEM time [s] and step count of a checkpoint, read from its
+    /// header alone (InputError if it is not one this build reads).
+    struct CheckpointHeader {
+        double time = 0;
+        long step = 0;
+    };
+    static CheckpointHeader read_checkpoint_header(const std::filesystem::path& file);
+
     /// Throws StateError naming the first particle with a non-finite state.
     void check_finite() const;
 
@@ -293,6 +301,8 @@ private:
     /// Adds the pair and bond dissipation powers (and the spring energies) of this evaluation.
     void tally_pairs_and_bonds(double* power, double& state);
     void rebuild_lists();
+    /// InputError naming two particles whose centres coincide (initialise()).
+    void check_coincident() const;
     void set_pair_coeffs();  // coeff_table_ and pair_cidx_ for the current pairs
     void index_bonds();  // sort bonds by id pair, build the gather lists
     bool bonds_changed() const { return bonds.edits != indexed_edits_; }  // since index_bonds()

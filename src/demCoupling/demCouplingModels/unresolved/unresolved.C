@@ -34,6 +34,8 @@ License
 #include "IOdictionary.H"
 #include "mathematicalConstants.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -68,21 +70,21 @@ void Foam::demCouplingModels::unresolved::locate()
 
     const List<vector>& offsets = voidFraction_->offsets();
     const scalarList& weights = voidFraction_->weights();
+    const label nOff = offsets.size();
     const boundBox& bb = mesh_.bounds();
     const scalarField& V = mesh_.V();
 
-    // Solid volume per cell, then the void fraction (this also stores the
-    // void fraction of the previous step as the old time)
-    scalarField& a = alpha_.primitiveFieldRef();
-    a = 0;
+    // The cell of every sub-volume on this processor (-1: elsewhere)
+    subCand_.setSize(n*nOff);
     for (label i = 0; i < n; ++i)
     {
-        subStart_[i] = subCell_.size();
+        label* ck = subCand_.data() + nOff*i;
         const point xc(x_[3*i], x_[3*i + 1], x_[3*i + 2]);
         const scalar r = r_[i];
         if (!bb.overlaps(xc, sqr(r)))
         {
             cell_[i] = -1;
+            std::fill(ck, ck + nOff, label(-1));
             continue;
         }
         label c = cell_[i] >= 0 ? search_.findCell(xc, cell_[i]) : -1;
@@ -91,19 +93,53 @@ void Foam::demCouplingModels::unresolved::locate()
             c = search_.findCell(xc, -1);
         }
         cell_[i] = c;
-        const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r);
         forAll(offsets, k)
         {
-            const point pk(xc + r*offsets[k]);
-            label ck = c;
+            ck[k] = c;
             if (magSqr(offsets[k]) > 0 || c < 0)
             {
-                ck = c >= 0 ? search_.findCell(pk, c) : -1;
-                if (ck < 0)
+                ck[k] = c >= 0 ? search_.findCell(xc + r*offsets[k], c) : -1;
+                if (ck[k] < 0)
                 {
-                    ck = search_.findCell(pk, -1);
+                    ck[k] = search_.findCell(xc + r*offsets[k], -1);
                 }
             }
+        }
+    }
+
+    // A point on a processor boundary lies in a cell on both sides: the
+    // lowest processor that holds it keeps it, so that every sub-volume is
+    // counted once (as in a serial run, where findCell picks one cell)
+    if (Pstream::parRun())
+    {
+        subOwner_.setSize(subCand_.size());
+        const label me = Pstream::myProcNo();
+        forAll(subCand_, j)
+        {
+            subOwner_[j] = subCand_[j] >= 0 ? me : labelMax;
+        }
+        Pstream::listCombineGather(subOwner_, minEqOp<label>());
+        Pstream::listCombineScatter(subOwner_);
+        forAll(subCand_, j)
+        {
+            if (subOwner_[j] != me)
+            {
+                subCand_[j] = -1;
+            }
+        }
+    }
+
+    // Solid volume per cell, then the void fraction (this also stores the
+    // void fraction of the previous step as the old time)
+    scalarField& a = alpha_.primitiveFieldRef();
+    a = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        subStart_[i] = subCell_.size();
+        const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r_[i]);
+        for (label k = 0; k < nOff; ++k)
+        {
+            const label ck = subCand_[nOff*i + k];
             if (ck >= 0)
             {
                 subCell_.append(ck);
@@ -376,6 +412,23 @@ Foam::demCouplingModels::unresolved::unresolved
             )
         );
         needDivTau_ = needDivTau_ || forces_[k].needsDivTau();
+    }
+
+    // The selected models' <type>Coeffs: only the keywords each reads (a
+    // misspelt one would leave its default in force). The models get
+    // unresolvedCoeffs itself when their dictionary is absent.
+    auto checkModelCoeffs = [&](const word& type, const wordList& valid)
+    {
+        if (coeffs_.isDict(type + "Coeffs"))
+        {
+            checkKeywords(coeffs_.subDict(type + "Coeffs"), valid);
+        }
+    };
+    checkModelCoeffs(vfType, voidFraction_->coeffsKeywords());
+    checkModelCoeffs(dragType, drag_->coeffsKeywords());
+    forAll(forceTypes, k)
+    {
+        checkModelCoeffs(forceTypes[k], forces_[k].coeffsKeywords());
     }
 
     // The void fraction of the start: read back on a restart (the step

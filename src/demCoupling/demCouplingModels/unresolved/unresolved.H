@@ -74,7 +74,9 @@ Description
        exactly; the DEM then advances to t^{n+1} under F_i.
     Particles outside this processor's mesh contribute nothing here; the
     per-particle sums are added over the processors, so every processor
-    sets the same loads on its copy of the DEM. Particles outside the whole
+    sets the same loads on its copy of the DEM. A sub-volume whose point
+    lies on a processor boundary is found on both sides; the lower
+    processor keeps it, so it counts once, as in a serial run. Particles outside the whole
     fluid mesh get no fluid force (counted in the log).
 
     With \c momentumCoupling \c explicit the drag is instead evaluated once,
@@ -217,6 +219,12 @@ class unresolved
         labelList subStart_;
         DynamicList<label> subCell_;
         DynamicList<scalar> subWeight_;
+
+        //- Scratch of locate(): the cell of sub-volume k of particle i on
+        //  this processor at nOffsets*i + k (-1: elsewhere), and in
+        //  parallel the lowest processor that holds it
+        labelList subCand_;
+        labelList subOwner_;
 
         //- Drag coefficient of each particle [kg/s] (from prepare())
         scalarList beta_;

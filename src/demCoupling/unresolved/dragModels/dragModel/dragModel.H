@@ -58,6 +58,7 @@ SourceFiles
 #define unresolvedCoupling_dragModel_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "runTimeSelectionTables.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -125,6 +126,13 @@ public:
 
 
     // Member Functions
+
+        //- The keywords of the model's \c \<type\>Coeffs dictionary (none
+        //  by default); the coupling refuses any other one there
+        virtual wordList coeffsKeywords() const
+        {
+            return wordList();
+        }
 
         //- Drag coefficient beta [kg/s] of a sphere of diameter d [m] at void
         //  fraction alpha and slip speed magUr [m/s]: F_d = beta (u - v)

@@ -53,6 +53,7 @@ SourceFiles
 #define unresolvedCoupling_particleForce_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "vector.H"
 #include "runTimeSelectionTables.H"
 
@@ -139,6 +140,13 @@ public:
 
 
     // Member Functions
+
+        //- The keywords of the model's \c \<type\>Coeffs dictionary (none
+        //  by default); the coupling refuses any other one there
+        virtual wordList coeffsKeywords() const
+        {
+            return wordList();
+        }
 
         //- Does the force need the fluid stress divergence?
         virtual bool needsDivTau() const

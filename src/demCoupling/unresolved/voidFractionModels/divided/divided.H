@@ -82,6 +82,15 @@ public:
 
     //- Destructor
     virtual ~divided() = default;
+
+
+    // Member Functions
+
+        //- dividedCoeffs: divisions
+        virtual wordList coeffsKeywords() const
+        {
+            return wordList({"divisions"});
+        }
 };
 
 

@@ -56,6 +56,7 @@ SourceFiles
 #define unresolvedCoupling_voidFractionModel_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "vectorList.H"
 #include "scalarList.H"
 #include "runTimeSelectionTables.H"
@@ -124,6 +125,13 @@ public:
 
 
     // Member Functions
+
+        //- The keywords of the model's \c \<type\>Coeffs dictionary (none
+        //  by default); the coupling refuses any other one there
+        virtual wordList coeffsKeywords() const
+        {
+            return wordList();
+        }
 
         //- Sub-volume centres in the unit ball
         const List<vector>& offsets() const
