@@ -64,6 +64,20 @@ for f in "$run/quick/particles.pvd" "$run/quick/bonds.pvd" "$run/ends_on_frame/p
     pvd_times_increase "$f" && echo "ok   ${f#$run/}: times strictly increase ($(grep -c '<DataSet' "$f") frames)" \
         || { echo "FAIL ${f#$run/}: times do not strictly increase"; grep '<DataSet' "$f"; fail=1; }
 done
+# A drop cut off before the rebound (max_time 1e-4 s) warns that its
+# e_eff, impulse and contact duration are of an unfinished impact; the
+# whole drop does not.
+grep -q "warning: the clam had not rebounded by max_time = 0.0001 s" "$run/log.drop_frames" \
+    && grep -q '"separated": false' "$run/ends_on_frame/summary.json" && ! grep -q "had not rebounded" "$run/log.drop" \
+    && echo "ok   a drop cut off before the rebound warns, the whole drop does not" \
+    || { echo "FAIL the warning of an unfinished impact"; fail=1; }
+# A rerun into ends_on_frame/ that writes no frames (vtk_interval 0): the
+# earlier frames and the .pvd series that listed them are gone.
+sed 's|^output: .*|output: {directory: ends_on_frame, vtk_interval: 0}|' "$run/drop_frames.yaml" > "$run/drop_noframes.yaml"
+clamdem drop "$run/drop_noframes.yaml" > "$run/log.drop_noframes" 2>&1 || { cat "$run/log.drop_noframes"; echo "FAIL clamdem drop (no frames)"; fail=1; }
+left=$(find "$run/ends_on_frame" -name '*.vtp' -o -name '*.pvd' | wc -l)
+[ "$left" -eq 0 ] && echo "ok   a rerun without frames leaves no earlier frame or .pvd series" \
+    || { echo "FAIL a rerun without frames left $left earlier .vtp/.pvd files"; fail=1; }
 # A time step above the guard's limit is refused, naming drop.yaml's line
 # and key; with time.allow_unsafe it runs and warns.
 { cat "$run/drop.yaml"; echo "time: {step: 1.0e-5}"; } > "$run/drop_dt.yaml"

@@ -25,7 +25,9 @@
 #include "dem/clam/builder.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/config.hpp"
+#include "dem/io/errors.hpp"
 #include "dem/io/json.hpp"
+#include "dem/io/stl.hpp"
 #include "dem/io/svg_plot.hpp"
 #include "dem/io/vtk.hpp"
 #include "dem/io/yaml_node.hpp"
@@ -33,6 +35,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace clamdem {
@@ -81,6 +84,37 @@ clam::BuildSettings read_settings(const std::filesystem::path& file, std::filesy
                 if (!std::filesystem::is_regular_file(s.flesh_stl)) g.child("flesh_stl").fail("no such file: " + s.flesh_stl.string());
             }
             s.stl_scale = g.get("scale", 1.0, 0, 1e3, true);
+            // The surfaces as the builder will take them, checked here so
+            // that the messages name the keys: a clam between 1 mm and 1 m
+            // across (the range of the parametric sizes; an STL in mm read
+            // as m would ask for millions of particles), closed, outward.
+            auto check_surface = [&](const char* key, const std::filesystem::path& stl) {
+                const io::YamlNode at = g.child(key);
+                io::TriangleMesh mesh;
+                try {
+                    mesh = io::read_stl(stl);
+                } catch (const io::IoError& e) {
+                    at.fail(e.what());
+                }
+                Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+                for (const auto& v : mesh.vertices) {
+                    lo = lo.cwiseMin(s.stl_scale * v);
+                    hi = hi.cwiseMax(s.stl_scale * v);
+                }
+                const double size = mesh.vertices.empty() ? 0.0 : (hi - lo).maxCoeff();
+                if (!(size >= 1e-3 && size <= 1.0)) {
+                    std::ostringstream m;
+                    m << stl.string() << " is " << size << " m across with scale " << s.stl_scale
+                      << " (the largest side of its bounding box; accepted 0.001 to 1 m)";
+                    if (size > 1.0) m << "; an STL in millimetres needs scale: 1e-3";
+                    at.fail(m.str());
+                }
+                if (!io::mesh_is_closed(mesh)) at.fail(stl.string() + ": the surface is not closed");
+                if (std::string(key) == "outer_stl" && io::mesh_volume(mesh) <= 0)
+                    at.fail(stl.string() + ": the surface has inward normals (negative volume)");
+            };
+            check_surface("outer_stl", s.outer_stl);
+            if (g.has("flesh_stl")) check_surface("flesh_stl", s.flesh_stl);
         }
     }
     {

@@ -47,7 +47,7 @@ int cmd_compare(int argc, char** argv)
                           << e.max_strength << "]): " << e.description << "\n";
             return 0;
         } else if (a == "--with-effect") {
-            with.insert(parse_effect_switch(option_value("compare", argc, argv, i)));
+            add_effect_switch(with, option_value("compare", argc, argv, i));
         } else if (a == "--output") {
             out = option_value("compare", argc, argv, i);
         } else if (a == "--parallel") {

@@ -29,7 +29,7 @@
 //   --candidates A,B,..    the candidate effects (default: every registered
 //                          effect not already on in the model)
 //   --without A,B,..       leave these out of the candidates
-//   --bootstrap B          resamples (default 200); --seed S (default 1)
+//   --bootstrap B          resamples, 20 to 100000 (default 200); --seed S (default 1)
 //   --no-confirm           skip the confirmation runs
 //   --output DIR           default: diagnose
 //   --parallel N, --quiet
@@ -128,6 +128,21 @@ ErrorPair errors(const Eigen::VectorXd& z, double params, const study::Measureme
     return e;
 }
 
+// The effects named in a --candidates or --without value, each checked
+// against the registry (an unknown one is a bad command line).
+std::vector<std::string> effect_list(const char* option, const std::string& value)
+{
+    std::vector<std::string> names = split(value);
+    for (const auto& c : names) {
+        try {
+            effects::find(c, std::string("clamdem diagnose: ") + option);
+        } catch (const InputError& e) {
+            throw UsageError(e.what());
+        }
+    }
+    return names;
+}
+
 }  // namespace
 
 int cmd_diagnose(int argc, char** argv)
@@ -154,13 +169,13 @@ int cmd_diagnose(int argc, char** argv)
                 throw UsageError("clamdem diagnose: --holdout '" + h + "': expected NAME=VALUE");
             holdouts.push_back({h.substr(0, eq), h.substr(eq + 1)});
         } else if (a == "--candidates") {
-            only = split(option_value("diagnose", argc, argv, i));
-            for (const auto& c : only) effects::find(c, "clamdem diagnose: --candidates");
+            only = effect_list("--candidates", option_value("diagnose", argc, argv, i));
         } else if (a == "--without") {
-            without = split(option_value("diagnose", argc, argv, i));
-            for (const auto& c : without) effects::find(c, "clamdem diagnose: --without");
+            without = effect_list("--without", option_value("diagnose", argc, argv, i));
         } else if (a == "--bootstrap") {
-            opt.bootstrap = static_cast<int>(whole_option("diagnose", "--bootstrap", option_value("diagnose", argc, argv, i), 0, 100000));
+            // The inclusion probabilities are shares of the resamples: with
+            // none every one is 0 and nothing can be claimed.
+            opt.bootstrap = static_cast<int>(whole_option("diagnose", "--bootstrap", option_value("diagnose", argc, argv, i), 20, 100000));
         } else if (a == "--seed") {
             opt.seed = static_cast<std::uint64_t>(whole_option("diagnose", "--seed", option_value("diagnose", argc, argv, i), 0, max_seed));
         } else if (a == "--no-confirm") {
@@ -206,6 +221,9 @@ int cmd_diagnose(int argc, char** argv)
         if (model.effects.count(e.name) && model.effects.at(e.name) > 0) continue;
         cands.push_back(&e);
     }
+    if (cands.empty())
+        throw UsageError("clamdem diagnose: no candidate effect is left to test (--candidates, --without and the effects "
+                         "already on in the model exclude them all); see clamdem compare --list-effects");
     // The conditions of the fitted records (a condition's records are all
     // fitted or all held out): the candidates and the refinement are
     // simulated there only, since nothing else of them is read.

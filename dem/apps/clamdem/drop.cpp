@@ -483,6 +483,12 @@ int cmd_drop(int argc, char** argv)
                 r.measured.peak_raw, r.measured.peak_measured, r.impulse,
                 1e3 * (r.contact_end >= 0 ? r.contact_end - r.contact_start : 0.0), r.e_eff,
                 sim.break_events().size(), r.fractured ? "FRACTURED" : "intact", wall_s);
+    if (!r.separated)
+        std::fprintf(stderr,
+                     "clamdem drop: warning: the clam had not rebounded by max_time = %g s (its centre of mass moves "
+                     "at %.3g m/s): e_eff, the impulse, the contact duration and the rebound are those of an "
+                     "unfinished impact (summary.json: \"separated\": false); give a longer max_time\n",
+                     s.max_time, r.v_final);
     return 0;
 }
 

@@ -25,13 +25,12 @@ std::string num(double v, int digits)
     return b;
 }
 
-std::pair<std::string, double> parse_effect_switch(const std::string& arg)
+void add_effect_switch(std::map<std::string, double>& with, const std::string& arg)
 {
     const auto eq = arg.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
         throw UsageError("--with-effect '" + arg + "': expected NAME=STRENGTH, e.g. air_drag=1.0");
     const std::string name = arg.substr(0, eq);
-    const effects::Effect& e = effects::find(name);
     double s = 0;
     try {
         std::size_t used = 0;
@@ -40,8 +39,15 @@ std::pair<std::string, double> parse_effect_switch(const std::string& arg)
     } catch (const std::exception&) {
         throw UsageError("--with-effect '" + arg + "': the strength is not a number");
     }
-    effects::check_strength(e, s, "--with-effect");
-    return {name, s};
+    // An option's value: a bad command line (exit 2), not a bad file.
+    try {
+        effects::check_strength(effects::find(name, "--with-effect '" + arg + "'"), s, "--with-effect");
+    } catch (const InputError& e) {
+        throw UsageError(e.what());
+    }
+    if (const auto [at, fresh] = with.emplace(name, s); !fresh)
+        throw UsageError("--with-effect '" + arg + "': the effect " + name + " is already switched on (strength "
+                         + num(at->second, 6) + "); give each effect once");
 }
 
 namespace {

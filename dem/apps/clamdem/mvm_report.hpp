@@ -13,8 +13,10 @@
 
 namespace clamdem {
 
-/// Parses NAME=STRENGTH (an effect of the registry, strength in its range).
-std::pair<std::string, double> parse_effect_switch(const std::string& arg);
+/// Parses a --with-effect value NAME=STRENGTH (an effect of the registry,
+/// strength in its range) into `with`; UsageError (exit 2) on a bad value
+/// or an effect given twice.
+void add_effect_switch(std::map<std::string, double>& with, const std::string& arg);
 
 /// Reads the comparison model and sets its executable (this clamdem) and the
 /// cache salt (this clamdem's build, so a rebuilt binary reruns).

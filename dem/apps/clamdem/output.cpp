@@ -26,6 +26,7 @@ void write_vtk(const Simulation& s, const std::filesystem::path& dir, int frame,
 void remove_frames(const std::filesystem::path& dir)
 {
     std::error_code ec;
+    for (const char* series : {"particles.pvd", "bonds.pvd"}) std::filesystem::remove(dir / series, ec);
     std::filesystem::directory_iterator it(dir / "vtk", ec), end;
     if (ec) return;  // no folder: nothing to remove
     std::vector<std::filesystem::path> old;

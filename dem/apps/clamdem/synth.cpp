@@ -75,7 +75,7 @@ int cmd_synth(int argc, char** argv)
             std::cout << usage;
             return 0;
         } else if (a == "--with-effect") {
-            extra.insert(parse_effect_switch(option_value("synth", argc, argv, i)));
+            add_effect_switch(extra, option_value("synth", argc, argv, i));
         } else if (a == "--seed") {
             seed_override = whole_option("synth", "--seed", option_value("synth", argc, argv, i), 0, max_seed);
         } else if (a == "--output") {

@@ -3,6 +3,7 @@
 
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/csv.hpp"
+#include "dem/io/errors.hpp"
 #include "dem/io/yaml_node.hpp"
 #include "dem/sim/simulation.hpp"
 
@@ -89,26 +90,32 @@ ClamModel read_model(const std::filesystem::path& dir_or_yaml)
         m.physics_yaml = std::string(em.c_str()) + "\n";
     }
     const std::filesystem::path pfile = m.directory / top.required("particles").str();
-    const io::CsvRecords rows(pfile);
-    rows.require({"id", "material", "x", "y", "z", "radius", "contact_radius", "region", "surface"});
-    std::map<std::string, int> mat_index;
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-        auto num = [&](const char* name) { return rows.number(r, name); };
-        const std::string& mat = rows.text(r, "material");
-        auto it = mat_index.find(mat);
-        if (it == mat_index.end()) {
-            it = mat_index.emplace(mat, static_cast<int>(m.material_names.size())).first;
-            m.material_names.push_back(mat);
+    // A file that cannot be read or parsed is bad input (exit 3), as the
+    // YAML's errors are.
+    try {
+        const io::CsvRecords rows(pfile);
+        rows.require({"id", "material", "x", "y", "z", "radius", "contact_radius", "region", "surface"});
+        std::map<std::string, int> mat_index;
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            auto num = [&](const char* name) { return rows.number(r, name); };
+            const std::string& mat = rows.text(r, "material");
+            auto it = mat_index.find(mat);
+            if (it == mat_index.end()) {
+                it = mat_index.emplace(mat, static_cast<int>(m.material_names.size())).first;
+                m.material_names.push_back(mat);
+            }
+            m.id.push_back(static_cast<Id>(num("id")));
+            m.material.push_back(it->second);
+            m.x.emplace_back(num("x"), num("y"), num("z"));
+            m.radius.push_back(num("radius"));
+            m.contact_radius.push_back(num("contact_radius"));
+            m.region.push_back(static_cast<int>(num("region")));
+            m.surface.push_back(num("surface") != 0 ? 1 : 0);
+            if (!(m.radius.back() > 0) || m.contact_radius.back() < m.radius.back())
+                throw InputError(rows.where(r) + ": radius must be > 0 and contact_radius >= radius");
         }
-        m.id.push_back(static_cast<Id>(num("id")));
-        m.material.push_back(it->second);
-        m.x.emplace_back(num("x"), num("y"), num("z"));
-        m.radius.push_back(num("radius"));
-        m.contact_radius.push_back(num("contact_radius"));
-        m.region.push_back(static_cast<int>(num("region")));
-        m.surface.push_back(num("surface") != 0 ? 1 : 0);
-        if (!(m.radius.back() > 0) || m.contact_radius.back() < m.radius.back())
-            throw InputError(rows.where(r) + ": radius must be > 0 and contact_radius >= radius");
+    } catch (const io::IoError& e) {
+        throw InputError(e.what());
     }
     const auto count = static_cast<std::size_t>(top.required("count").integer(0, 1L << 40));
     if (count != m.size())

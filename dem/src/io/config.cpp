@@ -258,10 +258,14 @@ static RunSettings load_case_node(const Ctx& top, const std::filesystem::path& b
     if (top.has("walls")) {
         const Ctx w = top.child("walls");
         if (!w.is_sequence()) w.fail("expected a list of walls");
+        std::map<std::string, std::string> named;  // name -> where, for a name given twice
         for (std::size_t k = 0; k < w.node().size(); ++k) {
             const Ctx c = w.item(k);
             const std::string type = required(c, "type").str();
             const std::string name = required(c, "name").str();
+            // The name keys the wall's force columns and its holder role.
+            if (const auto [at, fresh] = named.emplace(name, c.child("name").where()); !fresh)
+                c.child("name").fail("the wall name '" + name + "' is given twice (also at " + at->second + ")");
             const int mat = sim.materials.require(required(c, "material").str(), c.where());
             if (type == "plane") {
                 c.keys({"name", "type", "material", "point", "normal", "velocity"});

@@ -47,7 +47,9 @@ std::string format_duration(double s)
 {
     if (!std::isfinite(s) || s < 0) return "?";
     char b[48];
-    if (s < 60)
+    if (s < 10)
+        std::snprintf(b, sizeof b, "%.3g s", s);  // a timeout of 0.5 s is not "0 s"
+    else if (s < 60)
         std::snprintf(b, sizeof b, "%.0f s", s);
     else if (s < 3600)
         std::snprintf(b, sizeof b, "%d min %02d s", int(s / 60), int(std::fmod(s, 60)));

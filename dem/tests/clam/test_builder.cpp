@@ -165,5 +165,12 @@ TEST_CASE("Clam model and outer surface survive a write and read", "[clam]")
         std::ofstream(dir / "model.yaml") << text;
         CHECK_THROWS_WITH(clam::read_model(dir), Catch::Contains("model.yaml") && Catch::Contains("count"));
     }
+    {
+        // A torn row of particles.csv: bad input (InputError, exit 3), named
+        // by file and line.
+        std::ofstream(dir / "particles.csv", std::ios::app) << "1,shell,0\n";
+        CHECK_THROWS_AS(clam::read_model(dir), InputError);
+        CHECK_THROWS_WITH(clam::read_model(dir), Catch::Contains("particles.csv:") && Catch::Contains("row has 3 fields"));
+    }
     std::filesystem::remove_all(dir);
 }

@@ -116,6 +116,11 @@ TEST_CASE("Bad case files give errors with file, line and key", "[io][config]")
         const auto m = err(replace(good, "walls:\n  - {name: plate, type: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}",
                                    "walls: 3"));
         CHECK_THAT(m, Catch::Contains(":10:") && Catch::Contains("walls: expected a list of walls"));
+        const auto d = err(replace(good, "  - {name: plate, type: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}",
+                                   "  - {name: plate, type: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}\n"
+                                   "  - {name: plate, type: plane, material: steel, point: [0, 0, 1], normal: [0, 0, -1]}"));
+        CHECK_THAT(d, Catch::Contains(":12: walls[1].name: the wall name 'plate' is given twice (also at ")
+                          && Catch::Contains(":11: walls[0].name)"));
         const auto b = err(replace(good, "  blocks:\n    - {material: shell, radius: 0.6e-3, spacing: 1.2e-3, origin: [0, 0, 1e-3], counts: [2, 2, 2]}",
                                    "  blocks: 5"));
         CHECK_THAT(b, Catch::Contains(":8:") && Catch::Contains("particles.blocks: expected a list of blocks"));

@@ -72,6 +72,16 @@ TEST_CASE("clamdem exit status: 0 done, 1 a failed run, 2 a bad command line, 3 
     CHECK(clamdem("drop") == 2);
     CHECK_THAT(log(), Catch::Contains("give the drop YAML file"));
     CHECK(clamdem("bench --threads x") == 2);
+    CHECK(clamdem("compare m.yaml d.yaml --with-effect air_drag=1 --with-effect air_drag=2") == 2);
+    CHECK_THAT(log(), Catch::Contains("--with-effect 'air_drag=2': the effect air_drag is already switched on (strength 1)"));
+    CHECK(clamdem("compare m.yaml d.yaml --with-effect air_dreg=1") == 2);
+    CHECK_THAT(log(), Catch::Contains("unknown effect 'air_dreg'; the effects are: "));
+    CHECK(clamdem("synth s.yaml --with-effect measurement_chain=500") == 2);
+    CHECK_THAT(log(), Catch::Contains("--with-effect: strength 500 of effect measurement_chain"));
+    CHECK(clamdem("diagnose m.yaml d.yaml --bootstrap 0") == 2);
+    CHECK_THAT(log(), Catch::Contains("--bootstrap needs a whole number in [20, 100000], got '0'"));
+    CHECK(clamdem("diagnose m.yaml d.yaml --candidates air_dreg") == 2);
+    CHECK_THAT(log(), Catch::Contains("--candidates: unknown effect 'air_dreg'"));
     CHECK(clamdem("drop drop.yaml --orientation up") == 2);  // checked before the file is read
     CHECK_THAT(log(), Catch::Contains("--orientation: ") && Catch::Contains("'up'"));
 
@@ -90,6 +100,38 @@ TEST_CASE("clamdem exit status: 0 done, 1 a failed run, 2 a bad command line, 3 
     std::ofstream(dir() / "batch.yaml") << "base: drop_qiuck.yaml\nheights: [0.95]\n";
     CHECK(clamdem("drop-batch \"" + (dir() / "batch.yaml").string() + "\"") == 3);
     CHECK_THAT(log(), Catch::Contains("batch.yaml:1: base: no such drop file: ") && Catch::Contains("drop_qiuck.yaml"));
+
+    // A clam surface from an STL, checked before any building: a cube of
+    // side 50 in millimetres read as metres, and one with a face missing.
+    auto cube_stl = [](const fs::path& file, double side, int faces) {
+        std::ofstream o(file);
+        o << "solid cube\n";
+        // Each face: a corner, two edges (outward normal = e1 x e2).
+        const double f[6][9] = {{0, 0, 0, 0, 1, 0, 1, 0, 0}, {0, 0, 1, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 1, 0, 0, 0, 0, 1},
+                                {0, 1, 0, 0, 0, 1, 1, 0, 0}, {0, 0, 0, 0, 0, 1, 0, 1, 0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+        for (int k = 0; k < faces; ++k) {
+            const double* c = f[k];
+            auto v = [&](double a, double b) {
+                o << "vertex " << side * (c[0] + a * c[3] + b * c[6]) << ' ' << side * (c[1] + a * c[4] + b * c[7]) << ' '
+                  << side * (c[2] + a * c[5] + b * c[8]) << "\n";
+            };
+            o << "facet normal 0 0 0\nouter loop\n";
+            v(0, 0), v(1, 0), v(1, 1);
+            o << "endloop\nendfacet\nfacet normal 0 0 0\nouter loop\n";
+            v(0, 0), v(1, 1), v(0, 1);
+            o << "endloop\nendfacet\n";
+        }
+        o << "endsolid cube\n";
+    };
+    cube_stl(dir() / "mm.stl", 50, 6);
+    std::ofstream(dir() / "clam_mm.yaml") << "name: c\ngeometry:\n  type: stl\n  outer_stl: mm.stl\n";
+    CHECK(clamdem("build \"" + (dir() / "clam_mm.yaml").string() + "\"") == 3);
+    CHECK_THAT(log(), Catch::Contains("clam_mm.yaml:4: geometry.outer_stl: ") && Catch::Contains("mm.stl is 50 m across with scale 1")
+                          && Catch::Contains("accepted 0.001 to 1 m") && Catch::Contains("needs scale: 1e-3"));
+    cube_stl(dir() / "open.stl", 0.05, 5);
+    std::ofstream(dir() / "clam_open.yaml") << "name: c\ngeometry:\n  type: stl\n  outer_stl: open.stl\n";
+    CHECK(clamdem("build \"" + (dir() / "clam_open.yaml").string() + "\"") == 3);
+    CHECK_THAT(log(), Catch::Contains("clam_open.yaml:4: geometry.outer_stl: ") && Catch::Contains("open.stl: the surface is not closed"));
 
     // 1: the run itself fails (its output folder cannot be made: a file is
     // in the way).

@@ -158,6 +158,15 @@ TEST_CASE("hidden effects: omission", "[.][hidden-effects]")
     CHECK(d.at("lack_of_fit_p_recalibrated").as_double() < 0.01);
     CHECK(d.at("verdict").as_string() == "unexplained");
     CHECK(d.at("sentence").as_string().find("No candidate explains the residuals") != std::string::npos);
+    // Options that leave no candidate to test are refused (exit 2), before
+    // any run: "unexplained" would read as a finding.
+    CHECK(sh("cd \"" + work.string() + "\" && " + exe() +
+             " diagnose model.yaml data_omission/measurements.yaml --candidates air_drag --without air_drag"
+             " --output diagnose_none > log.diagnose_none 2>&1") == 2);
+    std::ifstream in(work / "log.diagnose_none");
+    const std::string log((std::istreambuf_iterator<char>(in)), {});
+    CHECK(log.find("no candidate effect is left to test") != std::string::npos);
+    CHECK(!fs::exists(work / "diagnose_none" / "diagnosis.json"));
 }
 
 TEST_CASE("hidden effects: confounding", "[.][hidden-effects]")

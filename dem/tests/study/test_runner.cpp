@@ -279,6 +279,8 @@ TEST_CASE("Runner: N at a time, timeouts, missing programs, thread setting", "[s
     CHECK_THROWS_AS(run_jobs({bad}, opt), std::invalid_argument);
     CHECK(expand_command({"x", "--out={dir}/o", "{input}"}, "/i.yaml", "/d") ==
           std::vector<std::string>{"x", "--out=/d/o", "/i.yaml"});
+    CHECK(format_duration(0.5) == "0.5 s");  // a timeout below 1 s
+    CHECK(format_duration(3.25) == "3.25 s");
     CHECK(format_duration(41) == "41 s");
     CHECK(format_duration(185) == "3 min 05 s");
 }
