@@ -536,11 +536,14 @@ int cmd_diagnose(int argc, char** argv)
         x["mean_relative_error"] = e.rel;
         return x;
     };
+    // Without held-out records their errors are null (not a chi2 of 0 on
+    // the floor of 1 degree of freedom).
+    auto ej_hold = [&](const ErrorPair& e) { return hold.empty() ? io::Json(nullptr) : ej(e); };
     j["fit_before"] = ej(fit_before);
-    j["held_out_before"] = ej(hold_before);
+    j["held_out_before"] = ej_hold(hold_before);
     if (confirmed) {
         j["fit_after"] = ej(fit_after);
-        j["held_out_after"] = ej(hold_after);
+        j["held_out_after"] = ej_hold(hold_after);
         j["confirmation"] = conf;
     }
     io::write_json(out / "diagnosis.json", j);

@@ -212,16 +212,25 @@ int cmd_drop_batch(int argc, char** argv)
     std::vector<double> heights;
     if (top.has("heights") && top.child("heights").is_sequence()) {
         const io::YamlNode hs = top.child("heights");
-        for (std::size_t i = 0; i < hs.size(); ++i) heights.push_back(hs.item(i).num(0.01, 10));
+        for (std::size_t i = 0; i < hs.size(); ++i) {
+            const double h = hs.item(i).num(0.01, 10);
+            // A height twice would make two rows of half the specimens each.
+            for (std::size_t k = 0; k < heights.size(); ++k)
+                if (heights[k] == h)
+                    hs.item(i).fail("the height " + hs.item(i).str() + " m is given twice (also heights[" + std::to_string(k)
+                                    + "]); give more specimens instead");
+            heights.push_back(h);
+        }
+        if (heights.empty()) hs.fail("no heights given");
     } else {
         const io::YamlNode hs = top.section("heights");
         if (!hs.is_map()) hs.fail("expected a list of heights [m], e.g. [0.95, 1.15, 1.30], or {from, to, step}");
         hs.keys({"from", "to", "step"});
         const double from = hs.get("from", 0.95, 0.01, 10), to = hs.get("to", 1.35, 0.01, 10);
         const double step = hs.get("step", 0.05, 0, 10, true);
+        if (to < from) hs.child("to").fail("to " + hs.child("to").str() + " m is below from " + hs.child("from").str() + " m");
         for (int i = 0; from + i * step <= to + 1e-9 * step; ++i) heights.push_back(std::round((from + i * step) * 1e9) / 1e9);
     }
-    if (heights.empty()) top.fail("heights: no heights given");
     const int specimens = static_cast<int>(top.get_int("specimens", 10, 1, 100000));
     const long seed = top.get_int("seed", 1, 0, 1000000000L);
     const std::string orientation = top.get_choice("orientation", "random", {"flat", "anterior", "posterior", "dorsal", "ventral", "random"});

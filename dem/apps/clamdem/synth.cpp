@@ -29,10 +29,12 @@
 
 #include "dem/core/splitmix.hpp"
 #include "dem/core/types.hpp"
+#include "dem/experiments/drop_test.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/json.hpp"
 #include "dem/io/yaml_node.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -123,14 +125,33 @@ int cmd_synth(int argc, char** argv)
         const std::string name = kv.first.as<std::string>();
         const io::YamlNode list = cs.child(name);
         if (!list.is_sequence() || list.size() == 0) list.fail("expected a non-empty list");
+        if (name != "orientation" && name != "height") list.fail("a synthetic grid varies height and orientation only");
         cond_names.push_back(name);
+        // Each value checked here, where the message can name it (not in a
+        // drop of the cache), and once only (twice would double records).
+        std::vector<std::string> seen;
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const io::YamlNode v = list.item(i);
+            std::string key;
+            if (name == "orientation") {
+                key = v.str();
+                try {
+                    experiments::drop_orientation(key, 0);
+                } catch (const InputError& e) {
+                    v.fail(e.what());
+                }
+            } else {
+                key = std::to_string(v.num(0.01, 10));
+            }
+            if (std::find(seen.begin(), seen.end(), key) != seen.end()) v.fail("given twice in " + name);
+            seen.push_back(key);
+        }
         std::vector<study::Condition> next;
         for (const auto& g : grid)
             for (std::size_t i = 0; i < list.size(); ++i) {
                 study::Condition c = g;
                 if (name == "orientation") c.labels[name] = list.item(i).str();
-                else if (name == "height") c.values[name] = list.item(i).num(0.01, 10);
-                else list.fail("a synthetic grid varies height and orientation only");
+                else c.values[name] = list.item(i).num(0.01, 10);
                 next.push_back(c);
             }
         grid = next;
@@ -142,7 +163,11 @@ int cmd_synth(int argc, char** argv)
         for (std::size_t i = 0; i < o.size(); ++i) {
             const std::string n = o.item(i).str();
             const auto& known = study::drop_observables();
-            if (std::find(known.begin(), known.end(), n) == known.end()) o.item(i).fail("not an observable of the drop test");
+            if (std::find(known.begin(), known.end(), n) == known.end()) {
+                std::string list;
+                for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+                o.item(i).fail("not an observable of the drop test; valid: " + list);
+            }
             observables.push_back(n);
         }
     }

@@ -71,9 +71,11 @@ void read_particles_file(const Ctx& c, const std::filesystem::path& file, double
         if (!rows.has(need)) c.fail("particle file " + file.string() + " has no column '" + need + "'");
     // Every column is one this reader knows (a misspelt `contact_radus`
     // would otherwise be dropped, and the particle get the default), and
-    // the velocity is all three components or none.
-    static const char* const known[] = {"id",     "material", "x",      "y",      "z",     "radius", "contact_radius",
-                                        "vx",     "vy",       "vz",     "region", "fixed", "body"};
+    // the velocity is all three components or none. `surface` (a clam
+    // model's outer-shell flag, clam/model.hpp) is read by the OpenFOAM
+    // coupling, which takes a model's particles.csv as its case's file.
+    static const char* const known[] = {"id", "material", "x",  "y",      "z",      "radius", "contact_radius",
+                                        "vx", "vy",       "vz", "region", "fixed", "body",   "surface"};
     for (const std::string& h : rows.header())
         if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return h == k; }) == std::end(known)) {
             std::string list;

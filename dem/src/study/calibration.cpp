@@ -217,6 +217,27 @@ Study parse_study(const fs::path& file)
             for (const auto& f : s.factors)
                 if (f.keys.empty() && !R.base_text.empty())
                     r.fail("factor '" + f.f.name + "' has no model key, so runs cannot set it (give key: PATH)");
+        // Every key the runs will set, tried on the base now: a misspelt key
+        // is named at its line here, before the study writes anything.
+        if (R.runnable() && !R.base_text.empty())
+            for (const auto& [key, v] : R.set) {
+                try {
+                    substitute_yaml(R.base_text, R.base.string(), {{key, v}});
+                } catch (const InputError& e) {
+                    r.child("set").child(key).fail(e.what());
+                }
+            }
+        if (R.runnable() && !R.base_text.empty())
+            for (std::size_t i = 0; i < s.factors.size(); ++i)
+                for (std::size_t k = 0; k < s.factors[i].keys.size(); ++k) {
+                    try {
+                        substitute_yaml(R.base_text, R.base.string(), {{s.factors[i].keys[k], s.factors[i].fixed_value()}});
+                    } catch (const InputError& e) {
+                        const Y f = fl.item(i);
+                        const bool one = f.has("key");
+                        (one && k == 0 ? f.child("key") : f.child("keys").item(one ? k - 1 : k)).fail(e.what());
+                    }
+                }
     }
     const Y st = top.required("stages");
     if (!st.node().IsSequence() || st.size() == 0) st.fail("expected a non-empty list of stages");
@@ -266,7 +287,15 @@ Study parse_study(const fs::path& file)
         }
         if (g.has("units")) g.child("units").choice({"coded", "actual"});
         if (g.has("allow_design_errors")) g.child("allow_design_errors").boolean();
-        if (sg.type == "pb" && g.has("runs")) g.child("runs").integer(12, 24);
+        if (sg.type == "pb") {  // the design itself, as the stage will make it
+            const long runs = g.has("runs") ? g.child("runs").integer(12, 24) : 12;
+            const std::size_t k = g.has("factors") ? g.child("factors").strings().size() : s.factors.size();
+            try {
+                plackett_burman(static_cast<int>(runs), static_cast<int>(k));
+            } catch (const std::invalid_argument& e) {
+                (g.has("runs") ? g.child("runs") : g).fail(e.what());
+            }
+        }
         if (sg.type == "steepest") {
             earlier("from", {"pb", "factorial"});
             if (g.has("steps")) g.child("steps").integer(1, 100);

@@ -5,6 +5,7 @@
 #include "dem/io/yaml_node.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <tuple>
 
 namespace dem::study {
@@ -127,6 +128,10 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
                 const std::string name = kv.first.as<std::string>();
                 const io::YamlNode c = cs.child(name);
                 c.keys({"column", "unit"});
+                // The drop test's inputs (study/comparison.cpp sets them on
+                // each drop): named here, at the line, not at the first run.
+                if (set.experiment == "drop_test" && name != "height" && name != "seed" && name != "orientation")
+                    c.fail("condition '" + name + "' is not a drop-test input; supported: height, seed, orientation");
                 if (c.required("unit").str() == "text")
                     labels.push_back({name, column(c.required("column"))});
                 else
@@ -163,7 +168,20 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
                 if (!(m.minimum <= m.value && m.value <= m.maximum))
                     throw InputError(here + ": the value is outside [minimum, maximum]");
             }
-            if (has_c) m.count = num(cc);
+            if (has_c) {
+                m.count = num(cc);
+                if (!(m.count >= 0 && m.count <= n && m.count == std::floor(m.count)))
+                    throw InputError(here + ": column '" + rows[0][cc] + "' must be a whole number in [0, " + rows[r][cn] + "] (the specimens)");
+                // A rate given with its count is that count over the
+                // specimens, to the rounding of a printed table (the
+                // uncertainty is computed from the count).
+                if (observable.find("rate") != std::string::npos && std::abs(m.value - m.count / n) > 0.5 / n) {
+                    std::ostringstream msg;
+                    msg << here << ": the rate " << m.value << " in column '" << rows[0][cv] << "' is not the count "
+                        << m.count << " of " << n << " specimens (" << m.count / n << ")";
+                    throw InputError(msg.str());
+                }
+            }
             if (unit == "1" && observable.find("rate") != std::string::npos && !(m.value >= 0 && m.value <= 1))
                 throw InputError(here + ": a rate must lie in [0, 1]");
             for (const auto& [name, c, fc] : conds) m.conditions[name] = fc * num(c);

@@ -202,7 +202,7 @@ TEST_CASE("Bad particle files give errors with file, line and column", "[io][con
         return std::string("no error");
     };
     CHECK_THAT(header_err("id,material,x,y,z,radius,contact_radus", "1,shell,0,0,0.001,0.0006,0.00066"),
-               Catch::Contains("clamdem_cfg_particles.csv:2: unknown column 'contact_radus'; valid columns: id, material, x, y, z, radius, contact_radius, vx, vy, vz, region, fixed, body"));
+               Catch::Contains("clamdem_cfg_particles.csv:2: unknown column 'contact_radus'; valid columns: id, material, x, y, z, radius, contact_radius, vx, vy, vz, region, fixed, body, surface"));
     CHECK_THAT(header_err("id,material,x,y,z,radius,vz", "1,shell,0,0,0.001,0.0006,-3"),
                Catch::Contains("clamdem_cfg_particles.csv:2: the velocity needs all three columns vx, vy, vz (the header has 1 of them)"));
     CHECK(header_err("id,material,x,y,z,radius,vx,vy,vz,region,fixed,body", "1,shell,0,0,0.001,0.0006,0,0,-3,2,0,1") == "no error");

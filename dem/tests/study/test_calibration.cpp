@@ -200,6 +200,20 @@ TEST_CASE("calibrate: a runnable chain PB -> steepest -> BBD -> optimum -> verif
     const std::string runs2 = slurp(tmp / "count.txt");
     CHECK(std::count(runs2.begin(), runs2.end(), '\n') == n1);
     CHECK_THAT(log2.str(), Catch::Contains("(11 cached)"));
+    // Static errors of the study are found before it writes anything: the
+    // report of the finished study stays as it was.
+    const std::string report = slurp(tmp / "out/report.md");
+    std::string typo = s;
+    typo.replace(typo.find("key: model.b"), 12, "key: model.bb");
+    spit(tmp / "typo.yaml", typo);
+    CHECK_THROWS_WITH(run_calibration(tmp / "typo.yaml", {}, log2),
+                      Catch::Contains("typo.yaml:5: factors[1].key: ") && Catch::Contains("no key 'bb'"));
+    std::string runs13 = s;
+    runs13.replace(runs13.find("runs: 12"), 8, "runs: 13");
+    spit(tmp / "runs13.yaml", runs13);
+    CHECK_THROWS_WITH(run_calibration(tmp / "runs13.yaml", {}, log2),
+                      Catch::Contains("runs13.yaml:15: stages[0].runs: Plackett-Burman: runs must be 12, 20 or 24, got 13"));
+    CHECK(slurp(tmp / "out/report.md") == report);
     // A failing model is reported with its log, not turned into a missing value.
     spit(tmp / "model.sh", "#!/bin/sh\necho 'model exploded' >&2\nexit 4\n");
     spit(tmp / "study2.yaml", s.substr(0, s.find("stages:")) + "stages:\n  - {name: screening, type: factorial, factors: [A, B, D]}\n");

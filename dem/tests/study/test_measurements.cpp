@@ -56,6 +56,25 @@ TEST_CASE("Bad measurement files are refused with the file, line and column", "[
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("t.csv:2") && Catch::Contains("'n'"));
     std::ofstream(dir / "t.csv") << "height,n,rate\n1.0,10,0.5\n";
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("column 'h'") && Catch::Contains("m.yaml"));
+    // A rate with its count: the count is a whole number of the specimens,
+    // and the rate is the count over them (to a printed table's rounding).
+    std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
+                                     "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
+                                     "n_specimens: n, count: k, conditions: {height: {column: h, unit: m}}}\n";
+    std::ofstream(dir / "t.csv") << "h,n,k,rate\n1.0,3,2,0.67\n1.1,10,6,0.90\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
+                      Catch::Contains("t.csv:3: the rate 0.9 in column 'rate' is not the count 6 of 10 specimens (0.6)"));
+    std::ofstream(dir / "t.csv") << "h,n,k,rate\n1.0,10,11,1.0\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
+                      Catch::Contains("t.csv:2: column 'k' must be a whole number in [0, 10] (the specimens)"));
+    std::ofstream(dir / "t.csv") << "h,n,k,rate\n1.0,3,2,0.67\n1.1,10,6,0.60\n";
+    CHECK(study::read_measurements(dir / "m.yaml").records.size() == 2);
+    // A condition the drop test has no input for, named at its line.
+    std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
+                                     "tables:\n  - file: t.csv\n    observable: fracture_rate\n    unit: \"1\"\n"
+                                     "    value: rate\n    n_specimens: n\n    conditions:\n      hieght: {column: h, unit: m}\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
+                      Catch::Contains("m.yaml:11: tables[0].conditions.hieght: condition 'hieght' is not a drop-test input"));
     std::filesystem::remove_all(dir);
 }
 

@@ -21,7 +21,7 @@
 ///                    rate_coefficient: 0 ([0, 10], rate_strength.hpp), reference_rate: 1 1/s}]}
 ///   particles:
 ///     contact_radius_factor: 1.1
-///     file: particles.csv            # columns id,material,x,y,z,radius[,contact_radius][,vx,vy,vz][,region][,fixed][,body]
+///     file: particles.csv            # columns id,material,x,y,z,radius[,contact_radius][,vx,vy,vz][,region][,fixed][,body][,surface]; others are refused
 ///     blocks: [{material, radius, spacing, origin: [x,y,z], counts: [nx,ny,nz], velocity: [..], region: -1, body: 0}]
 ///     # body: a whole number >= 0 (default 0); bonds form only between particles of the same body
 ///   walls: [{name, type: plane, material, point: [..], normal: [..], velocity: [0,0,0]}
