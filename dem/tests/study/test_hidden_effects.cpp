@@ -167,6 +167,25 @@ TEST_CASE("hidden effects: omission", "[.][hidden-effects]")
     const std::string log((std::istreambuf_iterator<char>(in)), {});
     CHECK(log.find("no candidate effect is left to test") != std::string::npos);
     CHECK(!fs::exists(work / "diagnose_none" / "diagnosis.json"));
+    // synth checks its grid before any run: an orientation the drop test
+    // does not know, a height given twice, an unknown observable.
+    auto synth_refusal = [&](const std::string& from, const std::string& to) {
+        std::ifstream f(work / "synth.yaml");
+        std::string text((std::istreambuf_iterator<char>(f)), {});
+        REQUIRE(text.find(from) != std::string::npos);
+        text.replace(text.find(from), from.size(), to);
+        std::ofstream(work / "synth_bad.yaml") << text;
+        const int rc = sh("cd \"" + work.string() + "\" && " + exe() + " synth synth_bad.yaml --output data_bad > log.synth_bad 2>&1");
+        std::ifstream in(work / "log.synth_bad");
+        return std::to_string(rc) + " " + std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    CHECK_THAT(synth_refusal("[flat, dorsal]", "[flat, upside]"),
+               Catch::StartsWith("3 ") && Catch::Contains("synth_bad.yaml:7: conditions.orientation[1]: orientation 'upside' is not accepted"));
+    CHECK_THAT(synth_refusal("[0.95, 1.05,", "[0.95, 0.95,"),
+               Catch::StartsWith("3 ") && Catch::Contains("synth_bad.yaml:6: conditions.height[1]: given twice in height"));
+    CHECK_THAT(synth_refusal("rebound_height]", "rebound_hieght]"),
+               Catch::StartsWith("3 ") && Catch::Contains("observables[3]: not an observable of the drop test; valid: peak_force_measured,"));
+    CHECK(!fs::exists(work / "data_bad" / "measurements.yaml"));
 }
 
 TEST_CASE("hidden effects: confounding", "[.][hidden-effects]")
