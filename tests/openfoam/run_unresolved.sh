@@ -200,6 +200,19 @@ for f in "$g/dem/particles.pvd" "$g/dem/bonds.pvd"; do
 done
 echo "run_unresolved: DEM series on the fluid's times (also after demStart initial at 0.1 s:" \
     "$(grep -c '<DataSet' "$g/dem/particles.pvd") frames from 0.1 s)"
+# A run with no time step to run says why: deltaT larger than the run, or
+# a restart at endTime.
+rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
+sed -i 's/^deltaT .*/deltaT          1;/; s/^endTime .*/endTime         0.002;/' "$g/system/controlDict"
+runIn "$g" log.demPimpleFoam demPimpleFoam
+grep -q "endTime 0.002 s is less than half a time step (deltaT 1 s) after the start time 0 s" "$g/log.demPimpleFoam" \
+    || fail "deltaT above the run's length: no warning naming deltaT"
+rm -rf "$g" && cp -r "$run/settling_Gidaspow" "$g"
+sed -i 's/^startFrom .*/startFrom latestTime;/' "$g/system/controlDict"
+runIn "$g" log.demPimpleFoam demPimpleFoam
+grep -q "endTime 0.2 s is not after the start time 0.2 s" "$g/log.demPimpleFoam" \
+    || fail "a restart at endTime: no warning"
+echo "run_unresolved: a run with no step to run says why (deltaT above the run; a restart at endTime)"
 # A misspelt keyword in the selected void fraction model's dictionary
 # (dividedCoeffs { divison 6; } kept the default of 4 divisions).
 rm -rf "$g" && cp -r "$run/settlingMesh" "$g"

@@ -155,12 +155,24 @@ int main(int argc, char *argv[])
      <= runTime.value() + 0.5*runTime.deltaTValue()
     )
     {
-        WarningInFunction
-            << "endTime " << runTime.endTime().value()
-            << " s is not after the start time " << runTime.value()
-            << " s: no time step to run (raise endTime in"
-            << " system/controlDict, or the file it includes it from)"
-            << endl;
+        if (runTime.endTime().value() > runTime.value())
+        {
+            WarningInFunction
+                << "endTime " << runTime.endTime().value()
+                << " s is less than half a time step (deltaT "
+                << runTime.deltaTValue() << " s) after the start time "
+                << runTime.value() << " s: no time step to run (lower"
+                << " deltaT or raise endTime in system/controlDict)" << endl;
+        }
+        else
+        {
+            WarningInFunction
+                << "endTime " << runTime.endTime().value()
+                << " s is not after the start time " << runTime.value()
+                << " s: no time step to run (raise endTime in"
+                << " system/controlDict, or the file it includes it from)"
+                << endl;
+        }
     }
 
     Info<< "\nStarting time loop\n" << endl;
