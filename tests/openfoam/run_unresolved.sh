@@ -21,7 +21,7 @@
 #    - the velocity has converged: it changed by less than 0.1 % over the
 #      last 50 ms;
 #    - input guards: a misspelt keyword (top level, unresolvedCoeffs,
-#      dividedCoeffs), a misspelt demStart value and a restart whose DEM
+#      dividedCoeffs) or mode dictionary, a misspelt demStart value and a restart whose DEM
 #      checkpoints are gone are refused at start-up; the
 #      tutorial's Allrun stops on a mesh that fails checkMesh;
 #    - a start over from t = 0 after an edit of the particle file builds
@@ -157,6 +157,9 @@ refused "$g" "Unknown keyword actve (line" "a misspelt top-level keyword"
 rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
 sed -i 's/^\( *\)coupling \+oneWay;/\1couplng oneWay;/' "$g/constant/demCouplingProperties"
 refused "$g" "Unknown keyword couplng (line" "a misspelt keyword in unresolvedCoeffs"
+rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
+sed -i 's/^unresolvedCoeffs/unresolvdCoeffs/' "$g/constant/demCouplingProperties"
+refused "$g" "Unknown keyword unresolvdCoeffs (line" "a misspelt mode dictionary"
 rm -rf "$g" && cp -r "$run/settlingMesh" "$g"  # a fresh start: demStart is checked all the same
 sed -i 's/^\( *active .*\)$/\1\ndemStart        restrt;/' "$g/constant/demCouplingProperties"
 refused "$g" "Unknown demStart restrt" "a misspelt demStart value on a fresh start"

@@ -610,15 +610,23 @@ Foam::demCoupling::demCoupling(const fvMesh& mesh)
         return;
     }
 
-    checkKeywords
+    // The coefficient dictionaries of the registered modes pass (kept for
+    // a mode not selected); a misnamed one (unresolvdCoeffs) is named here,
+    // not as a missing entry of the mode's defaults
+    wordList valid
+    ({
+        "active", "demCase", "clamModel", "placement", "holder",
+        "demThreads", "subStepping", "writeDem", "demStart", "mode"
+    });
+    for
     (
-        dict_,
-        {
-            "active", "demCase", "clamModel", "placement", "holder",
-            "demThreads", "subStepping", "writeDem", "demStart", "mode"
-        },
-        true
-    );
+        const word& m
+      : demCouplingModel::dictionaryConstructorTablePtr_->sortedToc()
+    )
+    {
+        valid.append(m + "Coeffs");
+    }
+    checkKeywords(dict_, valid);
     active_ = dict_.getOrDefault<bool>("active", true);
 
     if (!active_)
