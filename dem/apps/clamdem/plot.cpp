@@ -221,10 +221,12 @@ int cmd_plot(int argc, char** argv)
     }
     // A log axis cannot show values <= 0: they become gaps (as nan does),
     // and the count is said.
-    std::size_t dropped = 0;
+    std::size_t dropped = 0, gaps = 0;
     for (auto& sr : fig.series)
         for (std::size_t i = 0; i < sr.x.size(); ++i)
-            if ((fig.x_axis.log && sr.x[i] <= 0) || (fig.y_axis.log && sr.y[i] <= 0)) {
+            if (std::isnan(sr.x[i]) || std::isnan(sr.y[i])) {
+                ++gaps;  // nan in the table: a gap, counted too
+            } else if ((fig.x_axis.log && sr.x[i] <= 0) || (fig.y_axis.log && sr.y[i] <= 0)) {
                 sr.x[i] = sr.y[i] = std::nan("");
                 ++dropped;
             }
@@ -245,6 +247,7 @@ int cmd_plot(int argc, char** argv)
     std::cout << "clamdem plot: " << output.string() << " (" << fig.series.size() << " series from " << files.size()
               << (files.size() == 1 ? " table, " : " tables, ") << points << " rows";
     if (dropped) std::cout << "; " << dropped << (dropped == 1 ? " point" : " points") << " <= 0 left out of the log axis";
+    if (gaps) std::cout << "; " << gaps << (gaps == 1 ? " point" : " points") << " nan (gaps)";
     std::cout << ")\n";
     return exit_done;
 }

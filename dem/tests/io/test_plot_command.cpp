@@ -64,6 +64,7 @@ TEST_CASE("clamdem plot: columns of an OpenFOAM .dat table and of a CSV file, as
     f.series = {a, b};
     f.ref_lines.push_back(dem::plot::RefLine::horizontal(4, "limit"));
     CHECK(svg == dem::plot::render_svg(f));
+    CHECK_THAT(slurp(dir / "log.txt"), Catch::Contains("; 1 point nan (gaps)"));
 
     // A CSV table, markers, an explicit output name.
     std::ofstream(dir / "sweep.csv") << "P_MPa,peak_F_N\n5,1.5\n10,3.1\n20,6.4\n";
