@@ -99,7 +99,7 @@ DropInput read_input(const io::YamlNode& top, const std::filesystem::path& base)
     in.model = base / top.required("model").str();
     if (!std::filesystem::is_regular_file(in.model / "model.yaml"))
         top.child("model").fail("no clam model in " + in.model.string() + " (no model.yaml; build it with `clamdem build`)");
-    s.height = top.get("height", s.height, 0.01, 10);
+    s.height = top.get("height", s.height, experiments::min_drop_height, experiments::max_drop_height);
     s.orientation = top.get_choice("orientation", s.orientation, {"flat", "anterior", "posterior", "dorsal", "ventral", "random"});
     s.seed = static_cast<std::uint64_t>(top.get_int("seed", 1, 0, 1L << 53));
     s.gap = top.get("gap", s.gap, 0, 0.1);
@@ -308,7 +308,8 @@ int cmd_drop(int argc, char** argv)
     }
     if (file.empty()) throw UsageError("clamdem drop: give the drop YAML file (see --help)");
     // The options first (exit 2 before the file is read).
-    const double height = height_s.empty() ? 0 : number_option("drop", "--height (m)", height_s.c_str(), 0.01, 10);
+    const double height = height_s.empty() ? 0 : number_option("drop", "--height (m)", height_s.c_str(), experiments::min_drop_height,
+                                                                    experiments::max_drop_height);
     if (!orient_s.empty()) {
         try {
             experiments::drop_orientation(orient_s, 1);  // validates

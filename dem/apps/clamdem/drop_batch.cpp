@@ -44,6 +44,7 @@
 
 #include "dem/core/splitmix.hpp"
 #include "dem/core/types.hpp"
+#include "dem/experiments/drop_test.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/json.hpp"
 #include "dem/io/svg_plot.hpp"
@@ -213,7 +214,7 @@ int cmd_drop_batch(int argc, char** argv)
     if (top.has("heights") && top.child("heights").is_sequence()) {
         const io::YamlNode hs = top.child("heights");
         for (std::size_t i = 0; i < hs.size(); ++i) {
-            const double h = hs.item(i).num(0.01, 10);
+            const double h = hs.item(i).num(experiments::min_drop_height, experiments::max_drop_height);
             // A height twice would make two rows of half the specimens each.
             for (std::size_t k = 0; k < heights.size(); ++k)
                 if (heights[k] == h)
@@ -226,7 +227,8 @@ int cmd_drop_batch(int argc, char** argv)
         const io::YamlNode hs = top.section("heights");
         if (!hs.is_map()) hs.fail("expected a list of heights [m], e.g. [0.95, 1.15, 1.30], or {from, to, step}");
         hs.keys({"from", "to", "step"});
-        const double from = hs.get("from", 0.95, 0.01, 10), to = hs.get("to", 1.35, 0.01, 10);
+        const double from = hs.get("from", 0.95, experiments::min_drop_height, experiments::max_drop_height),
+                     to = hs.get("to", 1.35, experiments::min_drop_height, experiments::max_drop_height);
         const double step = hs.get("step", 0.05, 0, 10, true);
         if (to < from) hs.child("to").fail("to " + hs.child("to").str() + " m is below from " + hs.child("from").str() + " m");
         for (int i = 0; from + i * step <= to + 1e-9 * step; ++i) heights.push_back(std::round((from + i * step) * 1e9) / 1e9);

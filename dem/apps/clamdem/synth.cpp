@@ -141,7 +141,7 @@ int cmd_synth(int argc, char** argv)
                     v.fail(e.what());
                 }
             } else {
-                key = std::to_string(v.num(0.01, 10));
+                key = std::to_string(v.num(experiments::min_drop_height, experiments::max_drop_height));
             }
             if (std::find(seen.begin(), seen.end(), key) != seen.end()) v.fail("given twice in " + name);
             seen.push_back(key);
@@ -151,7 +151,7 @@ int cmd_synth(int argc, char** argv)
             for (std::size_t i = 0; i < list.size(); ++i) {
                 study::Condition c = g;
                 if (name == "orientation") c.labels[name] = list.item(i).str();
-                else c.values[name] = list.item(i).num(0.01, 10);
+                else c.values[name] = list.item(i).num(experiments::min_drop_height, experiments::max_drop_height);
                 next.push_back(c);
             }
         grid = next;

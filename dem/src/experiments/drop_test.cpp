@@ -136,7 +136,7 @@ void check_settings(const DropSettings& s)
             throw InputError(std::string("drop: ") + key + " = " + std::to_string(v) + unit + " is outside [" +
                              std::to_string(lo) + ", " + std::to_string(hi) + "]");
     };
-    range("height", s.height, 0.01, 10, " m");
+    range("height", s.height, min_drop_height, max_drop_height, " m");
     range("specimen.size_scale", s.size_scale, 0.5, 2, "");
     range("specimen.density_scale", s.density_scale, 0.5, 2, "");
     range("air_drag.drag_coefficient", s.air_drag.drag_coefficient, 0, 5, "");

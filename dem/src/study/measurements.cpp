@@ -1,6 +1,7 @@
 // Measurement files (format in measurements.hpp).
 #include "dem/study/measurements.hpp"
 
+#include "dem/experiments/drop_test.hpp"
 #include "dem/io/csv.hpp"
 #include "dem/io/yaml_node.hpp"
 
@@ -184,7 +185,19 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             }
             if (unit == "1" && observable.find("rate") != std::string::npos && !(m.value >= 0 && m.value <= 1))
                 throw InputError(here + ": a rate must lie in [0, 1]");
-            for (const auto& [name, c, fc] : conds) m.conditions[name] = fc * num(c);
+            for (const auto& [name, c, fc] : conds) {
+                m.conditions[name] = fc * num(c);
+                // Checked here, at the row, not in a drop of the cache (a
+                // column of cm given as m would fail there).
+                const double h = m.conditions[name];
+                if (set.experiment == "drop_test" && name == "height"
+                    && !(h >= experiments::min_drop_height && h <= experiments::max_drop_height)) {
+                    std::ostringstream msg;
+                    msg << here << ": column '" << rows[0][c] << "': the height " << h << " m is outside the drop test's ["
+                        << experiments::min_drop_height << ", " << experiments::max_drop_height << "] m (check its unit)";
+                    throw InputError(msg.str());
+                }
+            }
             for (const auto& [name, c] : labels) {
                 if (rows[r].at(c).empty()) throw InputError(here + ": column '" + rows[0][c] + "' is empty");
                 m.labels[name] = rows[r].at(c);

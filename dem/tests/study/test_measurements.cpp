@@ -75,6 +75,13 @@ TEST_CASE("Bad measurement files are refused with the file, line and column", "[
                                      "    value: rate\n    n_specimens: n\n    conditions:\n      hieght: {column: h, unit: m}\n";
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
                       Catch::Contains("m.yaml:11: tables[0].conditions.hieght: condition 'hieght' is not a drop-test input"));
+    // A height column in cm given as mm: named at the row.
+    std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
+                                     "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
+                                     "n_specimens: n, conditions: {height: {column: h, unit: mm}}}\n";
+    std::ofstream(dir / "t.csv") << "h,n,rate\n130,10,0.5\n9.5,10,0.5\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
+                      Catch::Contains("t.csv:3: column 'h': the height 0.0095 m is outside the drop test's [0.01, 10] m (check its unit)"));
     std::filesystem::remove_all(dir);
 }
 

@@ -68,8 +68,11 @@
 
 namespace dem::experiments {
 
+/// The drop heights every reader accepts [m].
+constexpr double min_drop_height = 0.01, max_drop_height = 10;
+
 struct DropSettings {
-    double height = 1.30;              ///< m, [0.01, 10]
+    double height = 1.30;              ///< m, [min_drop_height, max_drop_height]
     std::string orientation = "flat";  ///< see the doc block
     std::uint64_t seed = 1;            ///< for orientation: random
     double gap = 0.2e-3;               ///< m above the plate at t = 0
