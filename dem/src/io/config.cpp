@@ -314,7 +314,7 @@ static RunSettings load_case_node(const Ctx& top, const std::filesystem::path& b
     sim.settings.time_step = step.num(0, 1, true);
     sim.settings.time_step_source = step.where();
     rs.end_time = required(t, "end").num(0, 1e9, true);
-    sim.settings.safety_factor = opt_num(t, "safety_factor", 0.5, 0, 1, true);
+    sim.settings.safety_factor = opt_num(t, "safety_factor", 0.5, 0, max_safety_factor, true);
     sim.settings.allow_unsafe_time_step = t.has("allow_unsafe") ? t.child("allow_unsafe").boolean() : false;
     sim.settings.orientation = t.get_bool("orientation", false);
     if (top.has("neighbour")) {

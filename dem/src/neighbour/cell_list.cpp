@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <omp.h>
 
 namespace dem {
@@ -23,6 +24,13 @@ void CellList::find_pairs(const std::vector<Vec3>& x, const std::vector<double>&
         throw StateError("neighbour search: a particle position is not finite");
     h_ = 2.0 * smax + skin;
     const Vec3 ext = hi - lo;
+    // Finite but absurd: an unstable run (its cell counts would overflow).
+    if (ext.maxCoeff() > 1e9 * h_) {
+        std::ostringstream m;
+        m << "neighbour search: the particles spread over " << ext.maxCoeff() << " m, " << ext.maxCoeff() / h_
+          << " times the search distance " << h_ << " m: the state has blown up (a time step above the critical one?)";
+        throw StateError(m.str());
+    }
     // Keep the grid at most a few cells per particle (sparse, spread-out systems).
     for (;;) {
         nx_ = static_cast<long>(ext.x() / h_) + 1;

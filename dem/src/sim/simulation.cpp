@@ -272,12 +272,13 @@ TimeStepReport Simulation::time_step_report() const
     if (ray < n)
         r.rayleigh.set_by = "material '" + materials[particles.material[ray]].name + "' (particle "
                             + std::to_string(particles.id[ray]) + ", r = " + fmt(particles.radius[ray]) + " m)";
-    std::vector<double> kt(n, 0.0), kr(n, 0.0);
+    std::vector<double> kt(n, 0.0), kr(n, 0.0), zeta(n, 0.0);
     std::vector<int> stiffest(n, -1);
     std::vector<double> kmax(n, 0.0);
     for (std::size_t k = 0; k < bonds.size(); ++k) {
         if (bonds.broken[k]) continue;
         const BondType& t = bond_types[bonds.type[k]];
+        for (Index q : {bonds.a[k], bonds.b[k]}) zeta[q] = std::max(zeta[q], t.damping_ratio);
         const double rb = bonds.radius[k];
         const double A = pi * rb * rb, I = 0.25 * pi * rb * rb * rb * rb, J = 2 * I;
         const double s = std::max(t.normal_stiffness, t.shear_stiffness);
@@ -298,8 +299,10 @@ TimeStepReport Simulation::time_step_report() const
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (kt[i] <= 0.0) continue;
-        const double dtt = 2.0 * std::sqrt(particles.mass[i] / kt[i]);
-        const double dtr = 2.0 * std::sqrt(particles.inertia[i] / kr[i]);
+        // The bond dashpots lower the critical step (see the header).
+        const double damped = std::sqrt(1.0 + 16.0 * zeta[i] * zeta[i]) - 4.0 * zeta[i];
+        const double dtt = 2.0 * std::sqrt(particles.mass[i] / kt[i]) * damped;
+        const double dtr = 2.0 * std::sqrt(particles.inertia[i] / kr[i]) * damped;
         if (dtt < r.bond_translational.value) {
             r.bond_translational.value = dtt;
             trans = i;
@@ -336,8 +339,10 @@ void Simulation::check_time_step() const
     const std::string key = settings.time_step_source.empty() ? "time.step" : settings.time_step_source;
     if (!(dt > 0.0) || !std::isfinite(dt))
         throw InputError(key + " = " + fmt(dt) + " s is outside the accepted range (0, inf)");
-    if (!(settings.safety_factor > 0.0 && settings.safety_factor <= 1.0))
-        throw InputError("time.safety_factor = " + fmt(settings.safety_factor) + " is outside (0, 1]");
+    if (!(settings.safety_factor > 0.0 && settings.safety_factor <= max_safety_factor))
+        throw InputError("time.safety_factor = " + fmt(settings.safety_factor) + " is outside (0, "
+                         + fmt(max_safety_factor) + "] (the bond limits are single-particle estimates; a bonded "
+                           "pair's critical step is 0.67-0.73 of them)");
     const TimeStepReport r = time_step_report();
     if (dt <= r.allowed) return;
     const TimeStepLimit& lim = r.limiting == "Rayleigh time step" ? r.rayleigh
@@ -926,7 +931,9 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
                     const Vec3 F = -hm.F_n * nrm + hm.F_t;
                     Vec3 M = Vec3::Zero();
                     if (roll && pc.mu_r > 0.0)
-                        M = roll->torque(rolling_input(nrm, p.omega[i], hm, r, p.inertia[i] + p.mass[i] * r * r,
+                        // The spin relative to the (rotating) mesh.
+                        M = roll->torque(rolling_input(nrm, p.omega[i] - mw.angular_velocity, hm, r,
+                                                       p.inertia[i] + p.mass[i] * r * r,
                                                        p.inertia[i], pc.mu_r, dt),
                                          mc.mr[c]);
                     f += F;

@@ -227,7 +227,7 @@ TEST_CASE("Bonded chain cantilever: tip deflection matches Euler-Bernoulli withi
     for (int k = 0; k <= N; ++k) s.particles.add(k + 1, 0, Vec3(2 * r * k, 0, 0), r, 1.1 * r);
     s.bond_types.push_back(test::bond_type(Sn, St, 1e30, 1e30, 1.0, 0.7));
     s.settings.gravity = Vec3::Zero();
-    s.settings.time_step = 4e-7;
+    s.settings.time_step = 2.5e-7;  // the guard's limit with the dashpots (zeta 0.7): 2.63e-7 s
     s.settings.form_bonds = true;
     s.initialise();
     REQUIRE(s.bonds.size() == static_cast<std::size_t>(N));

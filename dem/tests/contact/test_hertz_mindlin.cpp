@@ -113,9 +113,50 @@ TEST_CASE("The exact damping mapping gives the bits of plain bisection", "[conta
 TEST_CASE("EDEM's damping formula gives a restitution that differs from its input", "[contact]")
 {
     // Documented in restitution.hpp: EDEM's form is not the exact inverse.
+    // gamma_n = sqrt(5) |beta|, beta = ln e / sqrt(ln^2 e + pi^2): 0.48177
+    // for e = 0.5, and an independent Verlet integration of EDEM's force
+    // (session 20's review) gives the restitution 0.5503.
+    const double b = std::log(0.5) / std::sqrt(std::log(0.5) * std::log(0.5) + pi * pi);
+    CHECK(edem_gamma_n(0.5) == Approx(std::sqrt(5.0) * std::fabs(b)).epsilon(1e-12));
+    CHECK(edem_gamma_n(0.5) == Approx(0.48177).margin(1e-5));
+    CHECK(restitution_of_gamma(edem_gamma_n(0.5)) == Approx(0.5503).margin(5e-4));
     const double got = head_on(0.5, 0.5, true).restitution;
-    CHECK(got == Approx(restitution_of_gamma(edem_gamma_n(0.5))).epsilon(0.01));
+    CHECK(got == Approx(0.5503).margin(0.005));
     CHECK(std::fabs(got - 0.5) > 0.02);
+}
+
+TEST_CASE("Mindlin's tangential law: S_t = 8 G* sqrt(R* delta), G* from G and nu, EDEM's dashpot", "[contact]")
+{
+    // Two materials; the effective moduli by hand:
+    //   1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2, E = 2 G (1 + nu),
+    //   1/G* = (2 - nu1)/G1 + (2 - nu2)/G2,
+    // gamma_t = 2 sqrt(5/6) |beta| (restitution.hpp, both damping modes).
+    MaterialTable mt;
+    const double G1 = 1.5e9, nu1 = 0.28, G2 = 7.8e10, nu2 = 0.3, e = 0.3;
+    mt.add(Material{"a", 2600, G1, nu1});
+    mt.add(Material{"b", 7800, G2, nu2});
+    const Interaction in{e, 0.5, 0.0};
+    mt.set_interaction(0, 0, in);
+    mt.set_interaction(0, 1, in);
+    mt.set_interaction(1, 1, in);
+    mt.finalise(false);
+    const PairConstants& pc = mt.pair(0, 1);
+    const double E1 = 2 * G1 * (1 + nu1), E2 = 2 * G2 * (1 + nu2);
+    CHECK(pc.E_star == Approx(1 / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2)).epsilon(1e-12));
+    CHECK(pc.G_star == Approx(1 / ((2 - nu1) / G1 + (2 - nu2) / G2)).epsilon(1e-12));
+    const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + pi * pi);
+    CHECK(pc.gamma_t == Approx(2 * std::sqrt(5.0 / 6.0) * std::fabs(beta)).epsilon(1e-12));
+    // One step of tangential motion u for dt at overlap delta: xi = u dt,
+    // F_t = -S_t xi - gamma_t sqrt(S_t m*) u, with S_t = 8 G* sqrt(R* delta).
+    const double R = 0.6e-3, m = 2e-6, delta = 2e-6, dt = 1e-8;
+    const Vec3 u(0, 0.01, 0);
+    Vec3 xi = Vec3::Zero();
+    const auto r = hertz_mindlin(pc, Vec3(1, 0, 0), delta, u, R, m, dt, xi);
+    const double St = 8 * pc.G_star * std::sqrt(R * delta);
+    CHECK(xi.y() == Approx(u.y() * dt).epsilon(1e-12));
+    CHECK(r.F_t.y() == Approx(-St * u.y() * dt - pc.gamma_t * std::sqrt(St * m) * u.y()).epsilon(1e-12));
+    CHECK(r.E_s == Approx(0.5 * St * (u.y() * dt) * (u.y() * dt)).epsilon(1e-12));
+    CHECK(r.F_t.x() == 0.0);
 }
 
 TEST_CASE("A sliding sphere on a plane starts rolling at 5/7 v0", "[contact]")
@@ -167,6 +208,68 @@ TEST_CASE("Rolling resistance (constant directional torque; EPSD type C, mobilis
         CHECK(t_stop == Approx(v0 / a).epsilon(0.02));
         CHECK(s.particles.x[0].x() - x0 == Approx(v0 * v0 / (2 * a)).epsilon(0.02));
     }
+}
+
+TEST_CASE("EPSD type C, elastic: a resting sphere rocks as its rolling spring k_r = 2.25 S_n mu_r^2 R*^2 says", "[contact]")
+{
+    // Below the mobilised torque mu_r R* F_n the law is a rolling spring
+    // (Ai et al. Eq. 19). Without its dashpot a sphere resting on a plane
+    // and given a small roll rocks. Its centre x and turn theta are held by
+    // the tangential spring S_t on the slip x + a theta (a = r - delta, the
+    // lever arm) and by k_r on theta:
+    //   m x'' = -S_t (x + a theta),  I theta'' = -S_t a (x + a theta) - k_r theta,
+    // whose lower mode, m I w^4 - (S_t I + m (S_t a^2 + k_r)) w^2 + S_t k_r = 0,
+    // tends to k_r / (I + m a^2) for a stiff S_t (2.8 % lower here).
+    // S_n = 2 E* sqrt(r delta), S_t = 8 G* sqrt(r delta) at the static
+    // overlap. With the dashpot (eta_r = 0.3) the rocking decays, by about
+    // exp(-2 pi eta_r / sqrt(1 - eta_r^2)) a period (the dashpot is sized
+    // for the stiff-S_t mode, so within 20 %).
+    const double mu_r = 0.2, r = 1e-3;
+    auto rock = [&](double eta, std::vector<double>& peaks) {
+        Simulation s;
+        test::one_material(s, 2600, 1e8, 0.3, 0.5, 0.5, mu_r);
+        s.particles.add(1, 0, Vec3(0, 0, r), r, r);
+        s.planes.push_back(PlaneWall{"floor", 1, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+        s.settings.time_step = 2e-7;
+        s.settings.rolling_law = "epsd_type_c";
+        s.settings.rolling_coeffs = {{"damping_ratio", eta}};
+        s.initialise();
+        for (int k = 0; k < 40000; ++k) s.step();  // settled (normal bounce damped by e = 0.5)
+        const double delta = r - s.particles.x[0].z(), a = r - delta;
+        const double m = s.particles.mass[0], I = s.particles.inertia[0];
+        const PairConstants& pc = s.materials.pair(0, 1);
+        const double Sn = 2 * pc.E_star * std::sqrt(r * delta), St = 8 * pc.G_star * std::sqrt(r * delta);
+        const double kr = 2.25 * Sn * mu_r * mu_r * r * r;
+        const double B = St * I + m * (St * a * a + kr);
+        const double w_n = std::sqrt((B - std::sqrt(B * B - 4 * m * I * St * kr)) / (2 * m * I));
+        // A roll small enough to stay elastic: k_r theta_max = 0.2 M_m.
+        const double w0 = 0.2 * mu_r * r * m * 9.81 / kr * w_n;
+        s.particles.omega[0] = Vec3(0, w0, 0);
+        s.particles.v[0] = Vec3(w0 * a, 0, 0);
+        std::vector<double> up;  // times of upward zero crossings of the spin
+        double prev = w0, peak = 0;
+        while (up.size() < 4 && s.time() < 1.0) {
+            s.step();
+            const double w = s.particles.omega[0].y();
+            peak = std::max(peak, std::fabs(w));
+            if (prev < 0 && w >= 0) {
+                up.push_back(s.time());
+                peaks.push_back(peak);
+                peak = 0;
+            }
+            prev = w;
+        }
+        REQUIRE(up.size() == 4);
+        return std::make_pair((up[3] - up[1]) / 2, 2 * pi / w_n);
+    };
+    std::vector<double> p0, p3;
+    const auto [T, T_theory] = rock(0.0, p0);
+    CHECK(T == Approx(T_theory).epsilon(0.01));
+    CHECK(p0[3] == Approx(p0[1]).epsilon(0.05));  // undamped: the amplitude holds
+    rock(0.3, p3);
+    const double decay = std::exp(-2 * pi * 0.3 / std::sqrt(1 - 0.09));
+    CHECK(p3[2] / p3[1] == Approx(decay).epsilon(0.2));
+    CHECK(p3[2] / p3[1] < 0.5 * p0[2] / p0[1]);  // the dashpot does damp it
 }
 
 TEST_CASE("Rolling-law registry knows every key and rejects unknown ones", "[contact]")

@@ -43,8 +43,10 @@ TEST_CASE("Drop test: impulse equals m v (1 + e_eff), the momentum balance, the 
     const auto r = drop(s, 1.0, "", "impulse");
     REQUIRE(r.separated);
     CHECK(r.v_before == Approx(-std::sqrt(2 * 9.81 * 1.0)).epsilon(1e-6));
-    // J = m (v_after - v_before) + m g t exactly (momentum), and within 2%
-    // of m v0 (1 + e_eff), the drop-test form.
+    // J = m (v_after - v_before) + m g t exactly (momentum). With e_eff =
+    // v_after / v0 the drop-test form m v0 (1 + e_eff) differs from it by
+    // the gravity impulse m g t only: the second check says that it is
+    // below 2 % over this window (not a check of e_eff itself).
     CHECK(r.impulse == Approx(r.mass * (r.v_after - r.v_before) + r.mass * 9.81 * r.end_time).epsilon(1e-3));
     CHECK(r.impulse == Approx(r.mass * -r.v_before * (1 + r.e_eff)).epsilon(0.02));
     CHECK(r.e_eff > 0);

@@ -353,3 +353,43 @@ TEST_CASE("A sphere on a convex edge or corner of a box mesh bounces as Hertz sa
         CHECK((da.impulse_on_wall + da.mass * (da.v_out + v * w.dir)).norm() < 1e-10 * da.mass * v);
     }
 }
+
+TEST_CASE("Rolling resistance on a rotating mesh acts on the spin relative to it", "[walls][mesh][rolling]")
+{
+    // A sphere resting on the axis of a turntable (a two-triangle mesh
+    // spinning at W about z). Constant directional torque: |M| = mu_r F_n r
+    // against the relative spin, F_n = m g, so the spin changes at
+    // mu_r g r m / I = 2.5 mu_r g / r while it differs from the table's,
+    // and not at all when the sphere turns with the table.
+    auto spin_after = [](double W, double w0, int steps) {
+        Simulation s;
+        s.materials.add(Material{"m", 2600, 1e8, 0.3});
+        s.materials.add(Material{"wall", 7800, 1e8, 0.3});
+        const Interaction in{0.5, 0.5, 0.2};
+        s.materials.set_interaction(0, 0, in);
+        s.materials.set_interaction(0, 1, in);
+        s.materials.set_interaction(1, 1, in);
+        MeshWall mw;
+        mw.name = "table";
+        mw.material = 1;
+        const double L = 5e-3;
+        mw.vertices0 = {Vec3(-L, -L, 0), Vec3(L, -L, 0), Vec3(L, L, 0), Vec3(-L, L, 0)};
+        mw.triangles = {{0, 1, 2}, {0, 2, 3}};
+        mw.centre0 = Vec3::Zero();
+        mw.angular_velocity = Vec3(0, 0, W);
+        mw.vertices = mw.vertices0;
+        s.meshes.push_back(mw);
+        s.particles.add(1, 0, Vec3(0, 0, r - 1e-7), r, r);
+        s.particles.omega[0] = Vec3(0, 0, w0);
+        s.settings.time_step = 1e-7;
+        s.settings.rolling_law = "constant_directional_torque";
+        s.initialise();
+        for (int k = 0; k < steps; ++k) s.step();
+        return s.particles.omega[0].z();
+    };
+    const int steps = 20000;  // 2 ms: the spin changes by 9.81 rad/s
+    const double dw = 2.5 * 0.2 * 9.81 / r * steps * 1e-7;
+    CHECK(spin_after(20, 20, steps) == Approx(20).epsilon(1e-9));          // turns with the table
+    CHECK(spin_after(0, 20, steps) == Approx(20 - dw).epsilon(0.02));      // a table at rest brakes it
+    CHECK(spin_after(20, 0, steps) == Approx(dw).epsilon(0.02));           // a turning table drives it
+}

@@ -23,7 +23,7 @@
 /// Dissipation (returned for the engine's tally, sim/simulation.hpp):
 ///   the normal dashpot part actually applied, D_n = F_n - k_n delta^{3/2}
 ///   (so that with the clamp F_n = 0 it is -k_n delta^{3/2});
-///   the tangential dashpot F_td = -gamma_t sqrt(S_t m*) delta^1/4 v_t while
+///   the tangential dashpot F_td = -gamma_t sqrt(S_t m*) v_t of (2) while
 ///   the contact sticks; while it slides, F_t = mu_s F_n is the whole force
 ///   and F_td = 0 (the tangential work then counts as Coulomb slip);
 ///   the spring energy E_s = S_t/2 |xi_new|^2, J; the Coulomb slip loss is

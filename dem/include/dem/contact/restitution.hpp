@@ -19,7 +19,8 @@
 /// - edem: EDEM's Hertz-Mindlin formula F_d = -2 sqrt(5/6) beta sqrt(S_n m*) v_n
 ///   with beta = ln e / sqrt(ln^2 e + pi^2) and S_n = 2 E* sqrt(R* delta),
 ///   i.e. gamma_n = sqrt(5) |beta|. Its restitution differs from e (for
-///   example e = 0.5 gives about 0.58); see restitution_of_gamma().
+///   example e = 0.1, 0.3, 0.5, 0.9 give 0.253, 0.397, 0.550, 0.902); see
+///   restitution_of_gamma().
 ///
 /// The tangential dashpot uses EDEM's form in both cases:
 ///   F_t,d = -2 sqrt(5/6) |beta| sqrt(S_t m*) v_t,  S_t = 8 G* sqrt(R* delta).

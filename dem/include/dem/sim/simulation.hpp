@@ -66,12 +66,21 @@
 ///
 /// Time-step guard (time_step_report()): the Rayleigh step
 ///   dt_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766)   (smallest r per material),
-/// the translational bond limit dt_b = 2 sqrt(m_i / sum_k max(S_n, S_t) A_k)
+/// the translational bond limit dt_b = 2 sqrt(m_i / sum_k max(S_n, S_t) A_k) f
 /// and the rotational one dt_r = 2 sqrt(I_i / sum_k (max(S_n I_k, S_t J_k)
-/// + max(S_n, S_t) A_k l_k^2)) (l_k: lever arm), with the stiffnesses summed
-/// over each particle's intact bonds. A dt above safety * min(...) is
-/// refused with an InputError that names the limit and what sets it, unless
-/// allow_unsafe_time_step is set (then it warns on stderr).
+/// + max(S_n, S_t) A_k l_k^2)) f (l_k: lever arm), with the stiffnesses summed
+/// over each particle's intact bonds, and f = sqrt(1 + (4 zeta)^2) - 4 zeta
+/// for the largest bond damping ratio zeta at the particle (1 undamped).
+/// A one-degree-of-freedom oscillator under central differences has
+/// f = sqrt(1 + zeta^2) - zeta; the bonds' dashpots act on the half-step
+/// velocities, both ends move and the shear dashpot also damps the rotation
+/// through the lever arm, so the step falls faster: measured critical steps
+/// of bonded pairs, simple-cubic and FCC clusters (S_t/S_n 0.3-3, zeta
+/// 0-1) are 0.67-1.6 x the undamped estimates and follow
+/// f(4 zeta) or better (dem/README.md, "Time-step guard"). A dt above
+/// safety * min(...) is refused with an InputError that names the limit and
+/// what sets it, unless allow_unsafe_time_step is set (then it warns on
+/// stderr); safety is at most max_safety_factor, below the 0.67 of a pair.
 #include "dem/bond/bonds.hpp"
 #include "dem/bond/parallel_bond.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
@@ -90,6 +99,9 @@
 
 namespace dem {
 
+/// The largest time-step safety factor accepted (see the guard above).
+constexpr double max_safety_factor = 0.6;
+
 struct SimulationSettings {
     Vec3 gravity{0, 0, -9.81};       ///< m/s^2
     double time_step = 0;            ///< s
@@ -97,7 +109,7 @@ struct SimulationSettings {
     /// io::load_case), for the time-step guard's messages; empty: "time.step";
     /// a command-line option ("--dt") drops the time.allow_unsafe hint.
     std::string time_step_source;
-    double safety_factor = 0.5;      ///< fraction of the critical step allowed
+    double safety_factor = 0.5;      ///< fraction of the critical step allowed, (0, max_safety_factor]
     bool allow_unsafe_time_step = false;
     double skin = 0;                 ///< Verlet skin, m (0: 0.1 of the largest radius)
     bool edem_damping = false;       ///< EDEM's restitution formula instead of the exact one

@@ -46,11 +46,14 @@ Description
     \f$\nu_{eff,f}\f$ the patch effective viscosity of the turbulence model
     (with wall functions, the nut of the wall function sets the wall shear)
     and \f$(\partial U/\partial n)_f\f$ the patch normal gradient (snGrad).
-    On a no-slip wall of an incompressible flow this equals
-    \f$ S_f \cdot \rho R_{eff} \f$ with the full deviatoric stress (the
-    wallShearStress and forces function objects), since the tangential
-    derivatives and the normal strain vanish there; only the patch values
-    are needed.
+    On a no-slip wall of an incompressible flow this equals, in the
+    continuum, \f$ S_f \cdot \rho R_{eff} \f$ with the full deviatoric
+    stress, since the tangential derivatives and the normal strain vanish
+    there; only the patch values are needed. The wallShearStress and forces
+    function objects take R_eff from the cell-centred gradient instead, so
+    their viscous force differs discretely (in the quick clamJet case by
+    about 20 % of the viscous part, itself below 1 % of the load; the
+    pressure force and moment agree to 1e-9).
 
     Mapping (clamfoam bridge, surface_load_map.hpp): each face goes to the
     nearest surface particle; the particle receives the face force and, with
