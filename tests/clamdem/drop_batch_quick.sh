@@ -80,7 +80,7 @@ printf 'base: drop.yaml\nheights: {from: 1.35, to: 0.95, step: 0.05}\n' > "$run/
 clamdem drop-batch "$run/batch_twice.yaml" > "$run/log.batch_twice" 2>&1; rc1=$?
 clamdem drop-batch "$run/batch_down.yaml" > "$run/log.batch_down" 2>&1; rc2=$?
 if [ "$rc1" -eq 3 ] && grep -q "batch_twice.yaml:2: heights\[1\]: the height 0.95 m is given twice (also heights\[0\])" "$run/log.batch_twice" \
-    && [ "$rc2" -eq 3 ] && grep -q "batch_down.yaml:2: heights.to: to 0.95 m is below from 1.35 m" "$run/log.batch_down"; then
+    && [ "$rc2" -eq 3 ] && grep -q "batch_down.yaml:2: heights: the range ends below its start (from 1.35 m, to 0.95 m" "$run/log.batch_down"; then
     echo "ok   a height given twice and a range running down are refused at their line (exit 3)"
 else
     cat "$run/log.batch_twice" "$run/log.batch_down"; echo "FAIL heights refused: exit $rc1, $rc2"; fail=1

@@ -221,9 +221,13 @@ int cmd_diagnose(int argc, char** argv)
         if (model.effects.count(e.name) && model.effects.at(e.name) > 0) continue;
         cands.push_back(&e);
     }
-    if (cands.empty())
-        throw UsageError("clamdem diagnose: no candidate effect is left to test (--candidates, --without and the effects "
-                         "already on in the model exclude them all); see clamdem compare --list-effects");
+    if (cands.empty()) {
+        const std::string why = "no candidate effect is left to test (--candidates, --without and the effects already on "
+                                "in the model exclude them all); see clamdem compare --list-effects";
+        // The options' fault (exit 2), or the model's alone (exit 3).
+        if (!only.empty() || !without.empty()) throw UsageError("clamdem diagnose: " + why);
+        throw InputError(fs::path(files[0]).string() + ": " + why);
+    }
     // The conditions of the fitted records (a condition's records are all
     // fitted or all held out): the candidates and the refinement are
     // simulated there only, since nothing else of them is read.

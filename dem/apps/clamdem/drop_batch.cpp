@@ -230,7 +230,12 @@ int cmd_drop_batch(int argc, char** argv)
         const double from = hs.get("from", 0.95, experiments::min_drop_height, experiments::max_drop_height),
                      to = hs.get("to", 1.35, experiments::min_drop_height, experiments::max_drop_height);
         const double step = hs.get("step", 0.05, 0, 10, true);
-        if (to < from) hs.child("to").fail("to " + hs.child("to").str() + " m is below from " + hs.child("from").str() + " m");
+        if (to < from) {
+            std::ostringstream m;
+            m << "the range ends below its start (from " << from << " m, to " << to
+              << " m; an end not given is its default, from 0.95 m, to 1.35 m)";
+            hs.fail(m.str());
+        }
         for (int i = 0; from + i * step <= to + 1e-9 * step; ++i) heights.push_back(std::round((from + i * step) * 1e9) / 1e9);
     }
     const int specimens = static_cast<int>(top.get_int("specimens", 10, 1, 100000));

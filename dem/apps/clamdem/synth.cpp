@@ -129,22 +129,26 @@ int cmd_synth(int argc, char** argv)
         cond_names.push_back(name);
         // Each value checked here, where the message can name it (not in a
         // drop of the cache), and once only (twice would double records).
-        std::vector<std::string> seen;
+        std::vector<std::string> seen_text;
+        std::vector<double> seen_value;
         for (std::size_t i = 0; i < list.size(); ++i) {
             const io::YamlNode v = list.item(i);
-            std::string key;
+            bool twice = false;
             if (name == "orientation") {
-                key = v.str();
+                const std::string o = v.str();
                 try {
-                    experiments::drop_orientation(key, 0);
+                    experiments::drop_orientation(o, 0);
                 } catch (const InputError& e) {
                     v.fail(e.what());
                 }
+                twice = std::find(seen_text.begin(), seen_text.end(), o) != seen_text.end();
+                seen_text.push_back(o);
             } else {
-                key = std::to_string(v.num(experiments::min_drop_height, experiments::max_drop_height));
+                const double h = v.num(experiments::min_drop_height, experiments::max_drop_height);
+                twice = std::find(seen_value.begin(), seen_value.end(), h) != seen_value.end();
+                seen_value.push_back(h);
             }
-            if (std::find(seen.begin(), seen.end(), key) != seen.end()) v.fail("given twice in " + name);
-            seen.push_back(key);
+            if (twice) v.fail("given twice in " + name);
         }
         std::vector<study::Condition> next;
         for (const auto& g : grid)

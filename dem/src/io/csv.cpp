@@ -274,9 +274,9 @@ bool parse_number(std::string_view f, double& v) {
 
 } // namespace
 
-std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
-    std::vector<std::size_t> lines;
-    return read_rows(path, lines);
+std::vector<std::vector<std::string>> read_csv(const fs::path& path, std::vector<std::size_t>* lines) {
+    std::vector<std::size_t> own;
+    return read_rows(path, lines ? *lines : own);
 }
 
 std::size_t CsvTable::column_index(std::string_view name) const {

@@ -342,7 +342,7 @@ void Simulation::check_time_step() const
     if (!(settings.safety_factor > 0.0 && settings.safety_factor <= max_safety_factor))
         throw InputError("time.safety_factor = " + fmt(settings.safety_factor) + " is outside (0, "
                          + fmt(max_safety_factor) + "] (the bond limits are single-particle estimates; a bonded "
-                           "pair's critical step is 0.67-0.73 of them)");
+                           "pair's critical step is about 0.7 of them)");
     const TimeStepReport r = time_step_report();
     if (dt <= r.allowed) return;
     const TimeStepLimit& lim = r.limiting == "Rayleigh time step" ? r.rayleigh

@@ -95,8 +95,9 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
                  "conditions"});
         const std::filesystem::path csv = file.parent_path() / tb.required("file").str();
         std::vector<std::vector<std::string>> rows;
+        std::vector<std::size_t> line_of;  // file line of each row (comments are skipped)
         try {
-            rows = io::read_csv(csv);
+            rows = io::read_csv(csv, &line_of);
         } catch (const std::exception& x) {
             tb.child("file").fail(x.what());
         }
@@ -140,7 +141,7 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             }
         }
         for (std::size_t r = 1; r < rows.size(); ++r) {
-            const std::string here = csv.string() + ":" + std::to_string(r + 1);
+            const std::string here = csv.string() + ":" + std::to_string(line_of.at(r));
             auto num = [&](std::size_t c) {
                 try {
                     std::size_t used = 0;
@@ -174,9 +175,16 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
                 if (!(m.count >= 0 && m.count <= n && m.count == std::floor(m.count)))
                     throw InputError(here + ": column '" + rows[0][cc] + "' must be a whole number in [0, " + rows[r][cn] + "] (the specimens)");
                 // A rate given with its count is that count over the
-                // specimens, to the rounding of a printed table (the
-                // uncertainty is computed from the count).
-                if (observable.find("rate") != std::string::npos && std::abs(m.value - m.count / n) > 0.5 / n) {
+                // specimens, to the rounding of its printed digits (half a
+                // unit of its last decimal; the uncertainty is computed from
+                // the count).
+                const std::string& printed = rows[r].at(cv);
+                const auto dot = printed.find('.');
+                const bool plain = printed.find_first_of("eE") == std::string::npos;
+                const int decimals = dot == std::string::npos ? 0 : static_cast<int>(printed.size() - dot - 1);
+                const double rounding = plain ? 0.5 * std::pow(10.0, -decimals) * f : 0.5 / n;
+                if (observable.find("rate") != std::string::npos
+                    && std::abs(m.value - m.count / n) > rounding * (1 + 1e-9)) {
                     std::ostringstream msg;
                     msg << here << ": the rate " << m.value << " in column '" << rows[0][cv] << "' is not the count "
                         << m.count << " of " << n << " specimens (" << m.count / n << ")";

@@ -86,7 +86,7 @@ TEST_CASE("Time-step guard: the limits against their closed forms", "[sim][guard
         CHECK(t.bond_rotational.value == Approx(2 * std::sqrt(I / (std::max(Sn * Ib, St * J) + Sn * A * r * r)) * f).epsilon(1e-12));
         CHECK(t.allowed == Approx(0.5 * std::min({t.rayleigh.value, t.bond_translational.value, t.bond_rotational.value})));
     }
-    // The safety factor is capped below a pair's critical 0.67 of the limits.
+    // The safety factor is capped below a pair's critical 0.73 of the limits.
     Simulation s = cluster(pair, Sn, St, 0.0);
     s.settings.time_step = 1e-12;
     s.settings.safety_factor = 0.8;

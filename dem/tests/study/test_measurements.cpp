@@ -61,9 +61,14 @@ TEST_CASE("Bad measurement files are refused with the file, line and column", "[
     std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
                                      "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
                                      "n_specimens: n, count: k, conditions: {height: {column: h, unit: m}}}\n";
-    std::ofstream(dir / "t.csv") << "h,n,k,rate\n1.0,3,2,0.67\n1.1,10,6,0.90\n";
+    std::ofstream(dir / "t.csv") << "# a comment line: rows are named by their file line\nh,n,k,rate\n1.0,3,2,0.67\n1.1,10,6,0.90\n";
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
-                      Catch::Contains("t.csv:3: the rate 0.9 in column 'rate' is not the count 6 of 10 specimens (0.6)"));
+                      Catch::Contains("t.csv:4: the rate 0.9 in column 'rate' is not the count 6 of 10 specimens (0.6)"));
+    // Rounded to its printed decimal: 3 of 20 as 0.2 (one decimal) holds, as 0.20 not.
+    std::ofstream(dir / "t.csv") << "h,n,k,rate\n1.0,20,3,0.2\n";
+    CHECK(study::read_measurements(dir / "m.yaml").records.size() == 1);
+    std::ofstream(dir / "t.csv") << "h,n,k,rate\n1.0,20,3,0.20\n";
+    CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("is not the count 3 of 20 specimens (0.15)"));
     std::ofstream(dir / "t.csv") << "h,n,k,rate\n1.0,10,11,1.0\n";
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
                       Catch::Contains("t.csv:2: column 'k' must be a whole number in [0, 10] (the specimens)"));

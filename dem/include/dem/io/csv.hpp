@@ -75,8 +75,10 @@ private:
 /// every later row must have as many fields (else IoError naming file and
 /// line). Lines whose first non-blank character is '#', and blank lines, are
 /// skipped. Unquoted fields are trimmed of spaces and tabs; double-quoted
-/// fields may hold commas and "" for a quote, but not line breaks.
-std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path);
+/// fields may hold commas and "" for a quote, but not line breaks. With
+/// `lines`, lines->at(k) is the file line (1-based) of row k.
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path,
+                                               std::vector<std::size_t>* lines = nullptr);
 
 /// A CSV file with a header and numeric rows.
 struct CsvTable {

@@ -74,13 +74,14 @@
 /// A one-degree-of-freedom oscillator under central differences has
 /// f = sqrt(1 + zeta^2) - zeta; the bonds' dashpots act on the half-step
 /// velocities, both ends move and the shear dashpot also damps the rotation
-/// through the lever arm, so the step falls faster: measured critical steps
-/// of bonded pairs, simple-cubic and FCC clusters (S_t/S_n 0.3-3, zeta
-/// 0-1) are 0.67-1.6 x the undamped estimates and follow
-/// f(4 zeta) or better (dem/README.md, "Time-step guard"). A dt above
+/// through the lever arm, so the step falls faster. Measured critical steps
+/// of bonded pairs, simple-cubic and FCC clusters (S_t/S_n 0.3-3; dem/README.md,
+/// "Time-step guard") are 0.73-2.5 x the limits above for zeta = 0 to 1 (the
+/// smallest, 0.73, an undamped pair; damped, 0.9 or more), so safety <= max_safety_factor = 0.6
+/// keeps each measured case stable with a margin of 1.2 or more. A dt above
 /// safety * min(...) is refused with an InputError that names the limit and
 /// what sets it, unless allow_unsafe_time_step is set (then it warns on
-/// stderr); safety is at most max_safety_factor, below the 0.67 of a pair.
+/// stderr).
 #include "dem/bond/bonds.hpp"
 #include "dem/bond/parallel_bond.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
