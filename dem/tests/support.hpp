@@ -37,10 +37,11 @@ inline void one_material(Simulation& s, double rho, double G, double nu, double 
 
 /// Two equal spheres of radius r, 1 nm apart along x, moving head-on at
 /// +v0 and -v0; no gravity. Materials are left to the caller.
-inline void head_on_pair(Simulation& s, double r, double v0)
+inline void head_on_pair(Simulation& s, double r, double v0, double contact_radius = 0)
 {
-    s.particles.add(1, 0, Vec3(0, 0, 0), r, r);
-    s.particles.add(2, 0, Vec3(2 * r + 1e-9, 0, 0), r, r);
+    const double rc = contact_radius > 0 ? contact_radius : r;
+    s.particles.add(1, 0, Vec3(0, 0, 0), r, rc);
+    s.particles.add(2, 0, Vec3(2 * r + 1e-9, 0, 0), r, rc);
     s.particles.v[0] = Vec3(v0, 0, 0);
     s.particles.v[1] = Vec3(-v0, 0, 0);
     s.settings.gravity = Vec3::Zero();

@@ -19,12 +19,12 @@ struct Impact {
 };
 
 // Two equal spheres head-on at relative speed 2*v0, no gravity.
-Impact head_on(double e, double v0, bool edem = false)
+Impact head_on(double e, double v0, bool edem = false, double contact_factor = 1.0)
 {
     Simulation s;
     test::one_material(s, 2600, 1.5e9, 0.28, e, 0.0, 0.0);
     const double r = 0.6e-3;
-    test::head_on_pair(s, r, v0);
+    test::head_on_pair(s, r, v0, contact_factor * r);
     s.settings.time_step = 1e-9;
     s.settings.edem_damping = edem;
     s.initialise();
@@ -64,19 +64,24 @@ TEST_CASE("Hertz normal force follows 4/3 E* sqrt(R*) delta^1.5", "[contact]")
 TEST_CASE("Undamped head-on impact matches Hertz theory (force curve, overlap, duration)", "[contact]")
 {
     const double v0 = 0.5;
-    const Impact im = head_on(1.0, v0);
-    const double E = 2 * 1.5e9 * 1.28, nu = 0.28;
-    const double E_star = 1.0 / (2 * (1 - nu * nu) / E);
-    const double R_star = 0.3e-3;
-    const double m = 2600 * 4.0 / 3.0 * pi * std::pow(0.6e-3, 3);
-    const double m_star = m / 2;
-    const double v = 2 * v0;
-    const double dmax = std::pow(15 * m_star * v * v / (16 * E_star * std::sqrt(R_star)), 0.4);
-    CHECK(im.max_overlap == Approx(dmax).epsilon(0.002));
-    CHECK(im.duration == Approx(2.9432 * dmax / v).epsilon(0.02));
-    CHECK(im.restitution == Approx(1.0).epsilon(1e-4));
-    for (const auto& [d, f] : im.curve)
-        if (d > 0.1 * dmax) CHECK(f == Approx(4.0 / 3.0 * E_star * std::sqrt(R_star) * std::pow(d, 1.5)).epsilon(0.01));
+    // Also with the contact radius 1.1 r (the default of case files): the
+    // force acts on the physical overlap, so nothing changes.
+    for (double rc : {1.0, 1.1}) {
+        INFO("contact radius " << rc << " r");
+        const Impact im = head_on(1.0, v0, false, rc);
+        const double E = 2 * 1.5e9 * 1.28, nu = 0.28;
+        const double E_star = 1.0 / (2 * (1 - nu * nu) / E);
+        const double R_star = 0.3e-3;
+        const double m = 2600 * 4.0 / 3.0 * pi * std::pow(0.6e-3, 3);
+        const double m_star = m / 2;
+        const double v = 2 * v0;
+        const double dmax = std::pow(15 * m_star * v * v / (16 * E_star * std::sqrt(R_star)), 0.4);
+        CHECK(im.max_overlap == Approx(dmax).epsilon(0.002));
+        CHECK(im.duration == Approx(2.9432 * dmax / v).epsilon(0.02));
+        CHECK(im.restitution == Approx(1.0).epsilon(1e-4));
+        for (const auto& [d, f] : im.curve)
+            if (d > 0.1 * dmax) CHECK(f == Approx(4.0 / 3.0 * E_star * std::sqrt(R_star) * std::pow(d, 1.5)).epsilon(0.01));
+    }
 }
 
 TEST_CASE("Restitution is reproduced within 2% (exact damping mapping)", "[contact]")

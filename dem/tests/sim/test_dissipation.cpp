@@ -194,7 +194,7 @@ TEST_CASE("Tally: bond dashpots dissipate what the mechanical energy loses", "[s
     run(2e-8, r1);
     run(1e-8, r2);
     INFO("relative differences " << r1 << " " << r2);
-    CHECK(std::fabs(r1) < 0.005);
+    CHECK(std::fabs(r1) < 5e-5);  // 5.2e-6 measured (dem/README.md)
     CHECK(std::fabs(r2) < std::fabs(r1) / 3);
 }
 
@@ -218,7 +218,7 @@ TEST_CASE("Tally: broken bonds release their elastic energy as fracture", "[sim]
     run(2e-8, r1);
     run(1e-8, r2);
     INFO("relative differences " << r1 << " " << r2);
-    CHECK(std::fabs(r1) < 1e-3);
+    CHECK(std::fabs(r1) < 5e-4);  // 7.7e-5 measured (dem/README.md)
     CHECK(std::fabs(r2) < std::fabs(r1) / 3);
 }
 
