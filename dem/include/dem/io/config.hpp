@@ -27,7 +27,7 @@
 ///   walls: [{name, type: plane, material, point: [..], normal: [..], velocity: [0,0,0]}
 ///           {name, type: stl, material, file, scale: 1, translate: [..], velocity: [..], angular_velocity: [..]}]
 ///   gravity: [0, 0, -9.81]
-///   time: {step [req] s, end [req] s, safety_factor: 0.5, allow_unsafe: false,
+///   time: {step [req] s, end [req] s, safety_factor: 0.5 (0, 0.6], allow_unsafe: false,
 ///          orientation: false   integrate the particles' orientation quaternions
 ///                               (read by none of clamdem's laws or outputs)}
 ///   neighbour: {skin: 0 (-> 0.1 r_max) m}
