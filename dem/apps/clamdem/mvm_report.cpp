@@ -93,11 +93,28 @@ study::ComparisonModel load_model(const fs::path& file, int parallel_override)
         // The parameters' keys and values, in the drop input they edit: a
         // misspelt key would otherwise only be set (and refused) in the
         // sensitivity runs, or never.
-        YAML::Emitter em;
-        em.SetDoublePrecision(17);
-        em << study::drop_with_parameters(m);
-        try {
+        // Each key on its own first, so that a refusal names the key's line
+        // in the model file; then all together.
+        auto check = [&](const study::ComparisonModel& with) {
+            YAML::Emitter em;
+            em.SetDoublePrecision(17);
+            em << study::drop_with_parameters(with);
             check_drop_case(em.c_str(), "(the drop input with the parameters)", m.drop_file.parent_path());
+        };
+        for (const study::ModelParameter& p : m.parameters)
+            for (std::size_t k = 0; k < p.keys.size(); ++k) {
+                study::ComparisonModel one = m;
+                one.parameters = {p};
+                one.parameters[0].keys = {p.keys[k]};
+                try {
+                    check(one);
+                } catch (const InputError& e) {
+                    throw InputError(p.key_where.at(k) + ": parameter '" + p.name + "' set to " + num(p.value, 6) + " in "
+                                     + m.drop_file.string() + ": " + e.what());
+                }
+            }
+        try {
+            check(m);
         } catch (const InputError& e) {
             throw InputError(m.file.string() + ": parameters, set to their values in " + m.drop_file.string() + ": "
                              + e.what());

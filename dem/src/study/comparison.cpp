@@ -92,9 +92,14 @@ ComparisonModel read_comparison_model(const fs::path& file)
             mp.name = p.required("name").str();
             const io::YamlNode k = p.required("key");
             if (k.is_sequence())
-                for (std::size_t j = 0; j < k.size(); ++j) mp.keys.push_back(k.item(j).str());
-            else
+                for (std::size_t j = 0; j < k.size(); ++j) {
+                    mp.keys.push_back(k.item(j).str());
+                    mp.key_where.push_back(k.item(j).where());
+                }
+            else {
                 mp.keys.push_back(k.str());
+                mp.key_where.push_back(k.where());
+            }
             mp.value = p.required("value").num();
             if (mp.value == 0) p.child("value").fail("a parameter needs a non-zero value (its steps are relative)");
             mp.step = p.get("step", 0.05, 0, 1, true);

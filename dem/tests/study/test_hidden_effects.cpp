@@ -186,6 +186,22 @@ TEST_CASE("hidden effects: omission", "[.][hidden-effects]")
     CHECK_THAT(synth_refusal("rebound_height]", "rebound_hieght]"),
                Catch::StartsWith("3 ") && Catch::Contains("observables[3]: not an observable of the drop test; valid: peak_force_measured,"));
     CHECK(!fs::exists(work / "data_bad" / "measurements.yaml"));
+    // A comparison model's misspelt parameter key is named at its line in
+    // the model file, before any run.
+    {
+        std::ifstream f(work / "model.yaml");
+        std::string text((std::istreambuf_iterator<char>(f)), {});
+        const std::string from = "shell-shell.normal_stiffness";
+        REQUIRE(text.find(from) != std::string::npos);
+        text.replace(text.find(from), from.size(), "shell-shell.normal_stifness");
+        std::ofstream(work / "model_bad.yaml") << text;
+    }
+    CHECK(sh("cd \"" + work.string() + "\" && " + exe() +
+             " compare model_bad.yaml data_omission/measurements.yaml --output compare_bad > log.compare_bad 2>&1") == 3);
+    std::ifstream cin(work / "log.compare_bad");
+    const std::string clog((std::istreambuf_iterator<char>(cin)), {});
+    CHECK(clog.find("model_bad.yaml:7: parameters[0].key: parameter 'shell_bond_stiffness' set to 4.55e+12") != std::string::npos);
+    CHECK(clog.find("normal_stifness") != std::string::npos);
 }
 
 TEST_CASE("hidden effects: confounding", "[.][hidden-effects]")

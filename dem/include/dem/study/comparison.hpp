@@ -60,6 +60,7 @@ struct ModelParameter {
     std::vector<std::string> keys;
     double value = 0;
     double step = 0.05;
+    std::vector<std::string> key_where;  ///< "file:line: path" of each key, for messages
 };
 
 struct ComparisonModel {
