@@ -47,9 +47,15 @@ TEST_CASE("Bad measurement files are refused with the file, line and column", "[
 {
     const auto dir = std::filesystem::temp_directory_path() / "clamdem_test_measurements";
     std::filesystem::create_directories(dir);
-    std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
-                                     "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
-                                     "n_specimens: n, conditions: {height: {column: h, unit: m}}}\n";
+    // m.yaml: one fracture-rate table of t.csv, with `extra` keys and the
+    // height column's unit.
+    auto rate_table = [&](const std::string& extra, const std::string& height_unit) {
+        std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
+                                         "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
+                                         "n_specimens: n"
+                                      << extra << ", conditions: {height: {column: h, unit: " << height_unit << "}}}\n";
+    };
+    rate_table("", "m");
     std::ofstream(dir / "t.csv") << "h,n,rate\n1.0,10,0.5\n1.1,10,1.5\n";
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("t.csv:3") && Catch::Contains("[0, 1]"));
     std::ofstream(dir / "t.csv") << "h,n,rate\n1.0,ten,0.5\n";
@@ -58,9 +64,7 @@ TEST_CASE("Bad measurement files are refused with the file, line and column", "[
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"), Catch::Contains("column 'h'") && Catch::Contains("m.yaml"));
     // A rate with its count: the count is a whole number of the specimens,
     // and the rate is the count over them (to a printed table's rounding).
-    std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
-                                     "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
-                                     "n_specimens: n, count: k, conditions: {height: {column: h, unit: m}}}\n";
+    rate_table(", count: k", "m");
     std::ofstream(dir / "t.csv") << "# a comment line: rows are named by their file line\nh,n,k,rate\n1.0,3,2,0.67\n1.1,10,6,0.90\n";
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
                       Catch::Contains("t.csv:4: the rate 0.9 in column 'rate' is not the count 6 of 10 specimens (0.6)"));
@@ -81,9 +85,7 @@ TEST_CASE("Bad measurement files are refused with the file, line and column", "[
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
                       Catch::Contains("m.yaml:11: tables[0].conditions.hieght: condition 'hieght' is not a drop-test input"));
     // A height column in cm given as mm: named at the row.
-    std::ofstream(dir / "m.yaml") << "format: clamfoam-measurements\nversion: 1\nexperiment: drop_test\n"
-                                     "tables:\n  - {file: t.csv, observable: fracture_rate, unit: \"1\", value: rate, "
-                                     "n_specimens: n, conditions: {height: {column: h, unit: mm}}}\n";
+    rate_table("", "mm");
     std::ofstream(dir / "t.csv") << "h,n,rate\n130,10,0.5\n9.5,10,0.5\n";
     CHECK_THROWS_WITH(study::read_measurements(dir / "m.yaml"),
                       Catch::Contains("t.csv:3: column 'h': the height 0.0095 m is outside the drop test's [0.01, 10] m (check its unit)"));
