@@ -22,6 +22,7 @@
 //   frequency, so a slower gauge in the truth is reported as confounded with
 //   that parameter.
 // These are hidden Catch2 cases ([.]); CTest runs them from dem/CMakeLists.txt.
+#include "dem/effects/effect.hpp"
 #include "dem/io/json.hpp"
 
 #include <catch2/catch.hpp>
@@ -136,7 +137,22 @@ TEST_CASE("hidden effects: fixture", "[.][hidden-effects]")
 TEST_CASE("hidden effects: measurement_chain", "[.][hidden-effects]") { check_found("measurement_chain", 0.03); }
 TEST_CASE("hidden effects: orientation_scatter", "[.][hidden-effects]") { check_found("orientation_scatter", 6); }
 TEST_CASE("hidden effects: size_mass_scatter", "[.][hidden-effects]") { check_found("size_mass_scatter", 0.07); }
-TEST_CASE("hidden effects: air_drag", "[.][hidden-effects]") { check_found("air_drag", 2.0); }
+TEST_CASE("hidden effects: air_drag", "[.][hidden-effects]")
+{
+    check_found("air_drag", 2.0);
+    // Without --holdout every record is fitted, and the held-out errors are
+    // null, not a chi2 of 0 (the confirmation runs too: explained).
+    require_ok(exe() + " diagnose model.yaml data_hidden_air_drag/measurements.yaml --candidates air_drag"
+                       " --output diagnose_all_fitted --quiet",
+               "log.diagnose_all_fitted");
+    const Json d = dem::io::read_json(work / "diagnose_all_fitted" / "diagnosis.json");
+    CHECK(d.at("records_fit").as_double() == 40);  // 5 heights x 2 orientations x 4 observables
+    CHECK(d.at("records_held_out").as_double() == 0);
+    CHECK(d.at("verdict").as_string() == "explained");
+    CHECK(d.at("held_out_before").is_null());
+    CHECK(d.at("held_out_after").is_null());
+    CHECK(d.at("fit_after").at("p").as_double() >= 0.01);
+}
 
 TEST_CASE("hidden effects: null", "[.][hidden-effects]")
 {
@@ -167,6 +183,22 @@ TEST_CASE("hidden effects: omission", "[.][hidden-effects]")
     const std::string log((std::istreambuf_iterator<char>(in)), {});
     CHECK(log.find("no candidate effect is left to test") != std::string::npos);
     CHECK(!fs::exists(work / "diagnose_none" / "diagnosis.json"));
+    // A model with every effect already on leaves nothing to test either:
+    // the model's fault (exit 3, its file named), not the options'.
+    {
+        std::ifstream f(work / "model.yaml");
+        std::string text((std::istreambuf_iterator<char>(f)), {});
+        text += "effects:\n";
+        for (const auto& e : dem::effects::registry()) text += "  " + e.name + ": " + std::to_string(0.01 * e.max_strength) + "\n";
+        std::ofstream(work / "model_all_on.yaml") << text;
+    }
+    CHECK(sh("cd \"" + work.string() + "\" && " + exe() +
+             " diagnose model_all_on.yaml data_omission/measurements.yaml --output diagnose_all_on"
+             " > log.diagnose_all_on 2>&1") == 3);
+    std::ifstream aon(work / "log.diagnose_all_on");
+    const std::string alog((std::istreambuf_iterator<char>(aon)), {});
+    CHECK(alog.find("model_all_on.yaml: no candidate effect is left to test") != std::string::npos);
+    CHECK(!fs::exists(work / "diagnose_all_on" / "diagnosis.json"));
     // synth checks its grid before any run: an orientation the drop test
     // does not know, a height given twice, an unknown observable.
     auto synth_refusal = [&](const std::string& from, const std::string& to) {
@@ -176,8 +208,8 @@ TEST_CASE("hidden effects: omission", "[.][hidden-effects]")
         text.replace(text.find(from), from.size(), to);
         std::ofstream(work / "synth_bad.yaml") << text;
         const int rc = sh("cd \"" + work.string() + "\" && " + exe() + " synth synth_bad.yaml --output data_bad > log.synth_bad 2>&1");
-        std::ifstream in(work / "log.synth_bad");
-        return std::to_string(rc) + " " + std::string((std::istreambuf_iterator<char>(in)), {});
+        std::ifstream log_in(work / "log.synth_bad");
+        return std::to_string(rc) + " " + std::string((std::istreambuf_iterator<char>(log_in)), {});
     };
     CHECK_THAT(synth_refusal("[flat, dorsal]", "[flat, upside]"),
                Catch::StartsWith("3 ") && Catch::Contains("synth_bad.yaml:7: conditions.orientation[1]: orientation 'upside' is not accepted"));
