@@ -319,17 +319,11 @@ TimeStepReport Simulation::time_step_report() const
     if (trans < n) r.bond_translational.set_by = bonded_at(trans);
     if (rot < n) r.bond_rotational.set_by = bonded_at(rot);
     r.safety_factor = settings.safety_factor;
-    double m = r.rayleigh.value;
-    r.limiting = "Rayleigh time step";
-    if (r.bond_translational.value < m) {
-        m = r.bond_translational.value;
-        r.limiting = "translational bond limit";
-    }
-    if (r.bond_rotational.value < m) {
-        m = r.bond_rotational.value;
-        r.limiting = "rotational bond limit";
-    }
-    r.allowed = settings.safety_factor * m;
+    const TimeStepLimit& lim = r.limit();
+    r.limiting = &lim == &r.rayleigh               ? "Rayleigh time step"
+                 : &lim == &r.bond_translational ? "translational bond limit"
+                                                 : "rotational bond limit";
+    r.allowed = settings.safety_factor * lim.value;
     return r;
 }
 
@@ -345,9 +339,7 @@ void Simulation::check_time_step() const
                            "pair's critical step is about 0.7 of them)");
     const TimeStepReport r = time_step_report();
     if (dt <= r.allowed) return;
-    const TimeStepLimit& lim = r.limiting == "Rayleigh time step" ? r.rayleigh
-                               : r.limiting == "translational bond limit" ? r.bond_translational
-                                                                           : r.bond_rotational;
+    const TimeStepLimit& lim = r.limit();
     const std::string msg = key + " = " + fmt(dt) + " s exceeds the allowed " + fmt(r.allowed) + " s = "
                             + fmt(r.safety_factor) + " x the " + r.limiting + " " + fmt(lim.value)
                             + " s, set by " + lim.set_by;

@@ -86,6 +86,20 @@ TEST_CASE("Time-step guard: the limits against their closed forms", "[sim][guard
         CHECK(t.bond_rotational.value == Approx(2 * std::sqrt(I / (std::max(Sn * Ib, St * J) + Sn * A * r * r)) * f).epsilon(1e-12));
         CHECK(t.allowed == Approx(0.5 * std::min({t.rayleigh.value, t.bond_translational.value, t.bond_rotational.value})));
     }
+    // limit() is the limit that `limiting` names and `allowed` comes from:
+    // stiff bonds (above) are limited by rotation, soft ones by Rayleigh.
+    for (double S : {Sn, 1e3}) {
+        Simulation s = cluster(pair, S, S, 0.0);
+        s.settings.time_step = 1e-12;
+        s.initialise();
+        const TimeStepReport t = s.time_step_report();
+        INFO("S = " << S);
+        const bool stiff = S == Sn;
+        CHECK(&t.limit() == (stiff ? &t.bond_rotational : &t.rayleigh));
+        CHECK(t.limiting == (stiff ? "rotational bond limit" : "Rayleigh time step"));
+        CHECK(t.allowed == 0.5 * t.limit().value);
+        CHECK_THAT(t.limit().set_by, Catch::StartsWith(stiff ? "bond type " : "material "));
+    }
     // The safety factor is capped below a pair's critical 0.73 of the limits.
     Simulation s = cluster(pair, Sn, St, 0.0);
     s.settings.time_step = 1e-12;

@@ -192,9 +192,7 @@ double DemBridge::allowed_time_step() const { return impl_->sim.time_step_report
 std::string DemBridge::time_step_limit() const
 {
     const auto r = impl_->sim.time_step_report();
-    const dem::TimeStepLimit& l = r.limiting == "rayleigh" ? r.rayleigh
-        : r.limiting == "bond_translational"              ? r.bond_translational
-                                                          : r.bond_rotational;
+    const dem::TimeStepLimit& l = r.limit();
     return r.limiting + (l.set_by.empty() ? "" : " (" + l.set_by + ")");
 }
 double DemBridge::centre(int k) const { return impl_->centre[k]; }

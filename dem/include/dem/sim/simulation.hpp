@@ -158,7 +158,14 @@ struct TimeStepReport {
     TimeStepLimit rayleigh, bond_translational, bond_rotational;
     double safety_factor = 0;
     double allowed = 0;    ///< safety * min of the three
-    std::string limiting;  ///< which of the three sets `allowed`
+    std::string limiting;  ///< which of the three sets `allowed`, in words
+    /// The limit that sets `allowed` (the one `limiting` names).
+    const TimeStepLimit& limit() const
+    {
+        if (bond_rotational.value < bond_translational.value && bond_rotational.value < rayleigh.value)
+            return bond_rotational;
+        return bond_translational.value < rayleigh.value ? bond_translational : rayleigh;
+    }
 };
 
 struct Energies {
