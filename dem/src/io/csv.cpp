@@ -311,6 +311,7 @@ CsvTable read_csv_numeric(const fs::path& path) {
             }
         }
         t.rows.push_back(std::move(v));
+        t.line.push_back(lines[r]);
     }
     return t;
 }

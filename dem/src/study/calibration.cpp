@@ -269,7 +269,8 @@ Study parse_study(const fs::path& file)
     // Each stage's references and values, before any run: a mistake in a
     // late stage would otherwise show after the earlier stages' drops. (The
     // stages read them again, with the same ranges, when they run.)
-    std::map<std::string, std::string> type_of;  // the earlier stages
+    std::map<std::string, std::string> type_of;                  // the earlier stages
+    std::map<std::string, std::vector<std::string>> factors_of;  // and the factors they vary
     for (const Stage& sg : s.stages) {
         const Y& g = sg.y;
         auto earlier = [&](const char* key, std::initializer_list<const char*> types) {
@@ -281,23 +282,73 @@ Study parse_study(const fs::path& file)
                 if (it->second == t) return;
             at.fail("stage '" + at.str() + "' is a " + it->second + " stage, which cannot be used here");
         };
+        std::vector<std::string> fn;  // the factors the stage varies
         if (g.has("factors")) {
             const Y fy = g.child("factors");
-            for (const auto& n : fy.strings()) s.factor_index(fy, n);
+            fy.strings();  // a list of names
+            for (std::size_t i = 0; i < fy.size(); ++i) {
+                const std::string n = fy.item(i).str();
+                s.factor_index(fy.item(i), n);
+                if (std::find(fn.begin(), fn.end(), n) != fn.end())
+                    fy.item(i).fail("factor '" + n + "' is listed twice in this stage");
+                fn.push_back(n);
+            }
+        } else {
+            for (const auto& f : s.factors) fn.push_back(f.f.name);
         }
+        const int k = static_cast<int>(fn.size());
+        const bool table = g.has("table");
         if (g.has("units")) g.child("units").choice({"coded", "actual"});
         if (g.has("allow_design_errors")) g.child("allow_design_errors").boolean();
-        if (sg.type == "pb") {  // the design itself, as the stage will make it
+        // The design itself, as the stage will make it. A screening design
+        // needs an error degree of freedom for its t tests: k + 2 runs.
+        const Y& fat = g.has("factors") ? g.child("factors") : g;
+        const auto saturated = [&](std::size_t runs, const std::string& what) {
+            if (table || runs > static_cast<std::size_t>(k) + 1) return;
+            fat.fail(std::to_string(k) + " factors in the " + std::to_string(runs) + " runs of " + what +
+                     " leave no degree of freedom for the error of the main effects (at most " +
+                     std::to_string(static_cast<long>(runs) - 2) + " factors)");
+        };
+        if (sg.type == "pb") {
             const long runs = g.has("runs") ? g.child("runs").integer(12, 24) : 12;
-            const std::size_t k = g.has("factors") ? g.child("factors").strings().size() : s.factors.size();
             try {
-                plackett_burman(static_cast<int>(runs), static_cast<int>(k));
+                plackett_burman(static_cast<int>(runs), k);
             } catch (const std::invalid_argument& e) {
                 (g.has("runs") ? g.child("runs") : g).fail(e.what());
+            }
+            saturated(static_cast<std::size_t>(runs), "this Plackett-Burman design (runs: 12, 20 or 24)");
+        }
+        if (sg.type == "factorial") {
+            Design d;
+            try {
+                d = g.has("generators") ? fractional_factorial(k, g.child("generators").strings()) : full_factorial(k);
+            } catch (const std::invalid_argument& e) {
+                (g.has("generators") ? g.child("generators") : fat).fail(e.what());
+            }
+            saturated(d.coded.size(), g.has("generators") ? "this fractional factorial" : "this full factorial");
+        }
+        if ((sg.type == "bbd" || sg.type == "ccd") && !table) {
+            const int nc = g.has("centre_points") ? static_cast<int>(g.child("centre_points").integer(0, 100)) : 3;
+            try {
+                if (sg.type == "bbd")
+                    box_behnken(k, nc);
+                else
+                    central_composite(k, CcdType::face_centred, nc);
+            } catch (const std::invalid_argument& e) {
+                fat.fail(e.what());
             }
         }
         if (sg.type == "steepest") {
             earlier("from", {"pb", "factorial"});
+            // The path moves the factors the screening estimated.
+            if (g.has("from"))
+                for (std::size_t i = 0; i < fn.size(); ++i) {
+                    const auto& from_f = factors_of.at(g.child("from").str());
+                    if (std::find(from_f.begin(), from_f.end(), fn[i]) != from_f.end()) continue;
+                    (g.has("factors") ? g.child("factors").item(i) : g)
+                        .fail("factor '" + fn[i] + "' was not in stage '" + g.child("from").str() + "'" +
+                              (g.has("factors") ? "" : " (give factors: the ones the path moves)"));
+                }
             if (g.has("steps")) g.child("steps").integer(1, 100);
             if (g.has("step")) g.child("step").num(1e-6, 100);
             if (g.has("direction")) g.child("direction").choice({"auto", "ascent", "descent"});
@@ -312,6 +363,7 @@ Study parse_study(const fs::path& file)
         if (sg.type == "verify") earlier("from", {"optimise"});
         if ((sg.type == "optimise" || sg.type == "verify") && !g.has("from")) g.fail("missing required key 'from'");
         type_of[sg.name] = sg.type;
+        factors_of[sg.name] = fn;
     }
     return s;
 }
@@ -536,28 +588,35 @@ private:
         if (st.y.has("box_from")) {
             const Y bf = st.y.child("box_from");
             const State& P = from(bf, {"steepest"});
-            // Centre = the best path point, -1/+1 = its neighbours on the path.
+            // Centre = the best path point; -1 and +1 reach its neighbours on
+            // the path: the half-width (in the path's coded units) is the
+            // larger distance to them, so the box stays centred on the best
+            // point where a bound made the path steps unequal.
             const std::size_t n = P.actual.size();
             const std::size_t b = P.best;
             const std::size_t lo = b == 0 ? 0 : b - 1, hi = b + 1 >= n ? n - 1 : b + 1;
             if (b == 0 || b + 1 == n)
-                log_ << "warning: the best point of '" << bf.str() << "' is at the end of the path; the box is one-sided\n";
+                log_ << "warning: the best point of '" << bf.str() << "' is at the end of the path; the box "
+                     << "reaches as far beyond it as its one neighbour lies before it\n";
             for (std::size_t k = 0; k < S.fidx.size(); ++k) {
                 auto it = std::find(P.fidx.begin(), P.fidx.end(), S.fidx[k]);
                 if (it == P.fidx.end()) continue;  // not on the path: keep its range
                 const std::size_t c = it - P.fidx.begin();
-                S.box[k].low = std::min(P.actual[lo][c], P.actual[hi][c]);
-                S.box[k].high = std::max(P.actual[lo][c], P.actual[hi][c]);
-                if (!(S.box[k].low < S.box[k].high)) {
+                const double cb = P.coded[b][c];
+                double w = std::max(std::abs(P.coded[lo][c] - cb), std::abs(P.coded[hi][c] - cb));
+                if (!(w > 0)) {
                     // The neighbours coincide (a path stopped at a bound): one path
                     // step (at least 0.2 coded) either side of the best point.
-                    const double w = std::max(P.path ? P.path->step * std::abs(P.path->direction[c]) : 0.0, 0.2);
-                    const double cb = P.coded[b][c];
-                    S.box[k].low = P.box[c].to_actual(cb - w);
-                    S.box[k].high = P.box[c].to_actual(cb + w);
+                    w = std::max(P.path ? P.path->step * std::abs(P.path->direction[c]) : 0.0, 0.2);
                     log_ << "warning: " << S.box[k].name << ": the path points around the best one coincide; box "
-                         << S.box[k].low << " .. " << S.box[k].high << "\n";
+                         << P.box[c].to_actual(cb - w) << " .. " << P.box[c].to_actual(cb + w) << "\n";
                 }
+                S.box[k].low = P.box[c].to_actual(cb - w);
+                S.box[k].high = P.box[c].to_actual(cb + w);
+                if (std::abs(cb) + w > 1 + 1e-12)
+                    log_ << "warning: " << S.box[k].name << ": the box centred on the best path point, " << S.box[k].low
+                         << " .. " << S.box[k].high << ", reaches beyond the screening range " << P.box[c].low << " .. "
+                         << P.box[c].high << "\n";
                 try {
                     S.box[k].check();
                 } catch (const std::invalid_argument& e) {
@@ -602,16 +661,37 @@ private:
         if (!S.on_target && st.type == "steepest")
             st.y.child("response_column").fail("a steepest path looks for the run nearest the target, so it reads the study's "
                                                "response '" + s_.response.name + "', not '" + rc + "'");
+        // Coded values beyond this are a table in the other units (or a typo):
+        // a design lies within a few coded units, a path within steps x step.
+        double reach = 10;
+        if (st.type == "steepest")
+            reach = std::max(reach, (st.y.has("steps") ? st.y.child("steps").integer(1, 100) : 5) *
+                                        (st.y.has("step") ? st.y.child("step").num(1e-6, 100) : 1.0));
         std::vector<std::size_t> cols;
         try {
             for (const auto& f : S.box) cols.push_back(t.column_index(f.name));
             const std::size_t ry = t.column_index(rc);
             const bool has_run = std::find(t.header.begin(), t.header.end(), "run") != t.header.end();
             for (std::size_t i = 0; i < t.rows.size(); ++i) {
+                const std::string at = p.string() + ":" + std::to_string(t.line[i]) + ": column '";
+                const auto text = [](double v) {
+                    return std::isnan(v) ? std::string("nan") : std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : fmt(v);
+                };
+                if (!std::isfinite(t.rows[i][ry]))
+                    ty.fail(at + rc + "': the response " + text(t.rows[i][ry]) + " is not a finite number");
                 std::vector<double> x;
                 for (std::size_t k = 0; k < cols.size(); ++k) {
                     const double v = t.rows[i][cols[k]];
-                    x.push_back(actual ? S.box[k].to_coded(v) : v);
+                    const double c = actual ? S.box[k].to_coded(v) : v;
+                    if (!std::isfinite(v) || !(std::abs(c) <= reach))
+                        ty.fail(at + S.box[k].name + "': " +
+                                (!std::isfinite(v) ? text(v) + " is not a finite number"
+                                 : actual ? "the actual value " + fmt(v) + " is " + fmt(c) + " in coded units of the box " +
+                                                fmt(S.box[k].low) + " .. " + fmt(S.box[k].high) +
+                                                ", outside the accepted [-" + fmt(reach) + ", " + fmt(reach) + "]"
+                                          : "the coded value " + fmt(v) + " is outside the accepted [-" + fmt(reach) +
+                                                ", " + fmt(reach) + "]; is the table in actual units? (units: actual)"));
+                    x.push_back(c);
                 }
                 S.coded.push_back(x);
                 S.y.push_back(t.rows[i][ry]);
@@ -923,10 +1003,17 @@ private:
             }
         }
         design_or_table(st, S, d);
+        if (st.y.has("table") && st.y.has("runs") && S.coded.size() != d.coded.size())
+            st.y.child("runs").fail("the stage says " + std::to_string(d.coded.size()) + " runs, the table " +
+                                    st.y.child("table").str() + " has " + std::to_string(S.coded.size()));
         DesignCheck c = check_two_level(S.coded, S.labels, names(S));
         check_model_rank(c, S.coded, linear_terms(k), names(S));
         check_or_stop(st, c);
-        S.effects = main_effects(S.coded, S.y, names(S));
+        try {
+            S.effects = main_effects(S.coded, S.y, names(S));
+        } catch (const std::invalid_argument& e) {
+            (st.y.has("table") ? st.y.child("table") : st.y).fail(e.what());
+        }
         const auto& a = *S.effects;
         write_design_csv(dir / "design.csv", S);
         md_ << "Main effects (coded -1/+1; error from " << a.df_error << " df"

@@ -76,14 +76,52 @@ Vec nelder_mead(F f, Vec x0, double scale, int iters)
 }
 }  // namespace
 
+double target_desirability(double y, double target, double lo, double hi)
+{
+    if (y == target) return 1.0;
+    if (y < target) return lo < target && y > lo ? (y - lo) / (target - lo) : 0.0;
+    return hi > target && y < hi ? (hi - y) / (hi - target) : 0.0;
+}
+
 OptimumResult optimise_target(const ModelFit& m, double target, unsigned seed)
 {
     const std::size_t k = m.factor_names.size();
-    const double w = 1e-3 * (std::isfinite(m.mse) ? m.mse : 0.0);
-    const auto J = [&](const Vec& x) {
+    const double tol = 1e-12 * (1 + std::abs(target));
+    // Onto the target surface: Newton steps along the gradient of yhat
+    // (central differences), inside the box; where the box stops it, the
+    // point of closest approach on that face.
+    const auto project = [&](Vec x) {
+        x = clamp_box(x);
+        for (int it = 0; it < 60; ++it) {
+            const double d = m.predict(x) - target;
+            if (std::abs(d) <= tol) break;
+            Vec g(k);
+            double g2 = 0;
+            for (std::size_t j = 0; j < k; ++j) {
+                Vec a = x, b = x;
+                a[j] = std::min(a[j] + 1e-6, 1.0);
+                b[j] = std::max(b[j] - 1e-6, -1.0);
+                g[j] = (m.predict(a) - m.predict(b)) / (a[j] - b[j]);
+                // A coordinate at a bound that the step would push out stays.
+                if ((x[j] >= 1.0 && -d * g[j] > 0) || (x[j] <= -1.0 && -d * g[j] < 0)) g[j] = 0;
+                g2 += g[j] * g[j];
+            }
+            if (!(g2 > 0)) break;
+            Vec nx(k);
+            for (std::size_t j = 0; j < k; ++j) nx[j] = x[j] - d * g[j] / g2;
+            nx = clamp_box(nx);
+            if (nx == x) break;
+            x = nx;
+        }
+        return x;
+    };
+    // Lexicographic: the miss first (weighted far above any v), then v.
+    const double big = 1e12 / (1 + target * target);
+    const auto J = [&](const Vec& x0) {
+        const Vec x = project(x0);
         const Eigen::VectorXd r = m.row(x);
         const double d = m.predict(x) - target;
-        return d * d + w * r.dot(m.xtx_inv * r);
+        return big * d * d + r.dot(m.xtx_inv * r);
     };
     std::vector<Vec> starts{Vec(k, 0.0)};
     if (k <= 10)
@@ -111,13 +149,12 @@ OptimumResult optimise_target(const ModelFit& m, double target, unsigned seed)
         }
     }
     OptimumResult o;
-    o.coded = best;
-    o.prediction = m.predict_interval(best);
+    o.coded = project(best);
+    o.prediction = m.predict_interval(o.coded);
     o.target = target;
     o.miss = std::abs(o.prediction.mean - target);
     const double lo = *std::min_element(m.y.begin(), m.y.end()), hi = *std::max_element(m.y.begin(), m.y.end());
-    const double span = std::max(target - lo, hi - target);
-    o.desirability = span > 0 ? std::clamp(1 - o.miss / span, 0.0, 1.0) : (o.miss == 0 ? 1.0 : 0.0);
+    o.desirability = target_desirability(o.prediction.mean, target, lo, hi);
     return o;
 }
 

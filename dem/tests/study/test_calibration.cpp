@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <tuple>
+#include <vector>
 #include <yaml-cpp/yaml.h>
 
 using namespace dem::study;
@@ -262,6 +264,23 @@ TEST_CASE("calibrate: report.html of the paper-tables study", "[study][calibrate
                                      fmt4(e0.at("contribution_percent").as_double(), 3) + "</td></tr>"));
     // The design table in coded and actual units.
     CHECK_THAT(html, Catch::Contains("<th>X1 coded</th>") && Catch::Contains("<th>X7 actual (Pa)</th>"));
+    // p values against an exact rational least-squares recomputation (session
+    // 21, Python fractions + mpmath t tails): all eight factors (3 error df),
+    // and the four largest with the other columns pooled (7 df).
+    const auto p_of = [](const dem::io::Json& a, const std::string& f) {
+        for (const auto& e : a.at("effects").as_array())
+            if (e.at("factor").as_string() == f) return e.at("p").as_double();
+        return -1.0;
+    };
+    const auto pr = dem::io::read_json(out / "screening_reduced/analysis.json");
+    CHECK(pb.at("df_error").as_double() == 3);
+    CHECK(pr.at("df_error").as_double() == 7);
+    for (const auto& [f, p8, p4] : std::vector<std::tuple<std::string, double, double>>{
+             {"X1", 0.085325, 0.031914}, {"X3", 0.071750, 0.023487}, {"X6", 0.091907, 0.036308}, {"X7", 0.018388, 0.0016670}}) {
+        INFO(f);
+        CHECK(p_of(pb, f) == Approx(p8).epsilon(2e-5));
+        CHECK(p_of(pr, f) == Approx(p4).epsilon(5e-5));
+    }
 
     // Path: the best run marked; the path computed from the screening beside
     // the table, which does not follow it (Table 5 walks from all-low to
@@ -302,6 +321,24 @@ TEST_CASE("calibrate: report.html of the paper-tables study", "[study][calibrate
     CHECK(e_fit.at("r2").as_double() == Approx(0.9600).margin(5e-5));
     CHECK(e_fit.at("adj_r2").as_double() == Approx(0.9134).margin(5e-5));
     CHECK(bbd.at("fit").at("r2").as_double() == Approx(0.9151).margin(5e-5));
+    // The rest of the force model's statistics against the exact recomputation.
+    CHECK(bbd.at("fit").at("pred_r2").as_double() == Approx(0.542657).epsilon(1e-5));
+    CHECK(bbd.at("fit").at("press").as_double() == Approx(0.9442719).epsilon(1e-6));
+    CHECK(bbd.at("fit").at("adeq_precision").as_double() == Approx(9.98932).epsilon(1e-5));
+    const auto row = [&](const std::string& src) {
+        for (const auto& r : bbd.at("anova").as_array())
+            if (r.at("source").as_string() == src) return r;
+        FAIL("no ANOVA row " << src);
+        return bbd;
+    };
+    CHECK(row("Model").at("f").as_double() == Approx(9.23635).epsilon(1e-5));
+    CHECK(row("Model").at("p").as_double() == Approx(2.2063e-4).epsilon(1e-4));
+    CHECK(row("Lack of Fit").at("ss").as_double() == Approx(0.1566296).epsilon(1e-6));
+    CHECK(row("Lack of Fit").at("df").as_double() == 10);
+    CHECK(row("Lack of Fit").at("f").as_double() == Approx(1.67476).epsilon(1e-5));
+    CHECK(row("Lack of Fit").at("p").as_double() == Approx(0.43110).epsilon(1e-4));
+    CHECK(row("Pure Error").at("ss").as_double() == Approx(0.0187047).epsilon(1e-5));
+    CHECK(row("Pure Error").at("df").as_double() == 2);
     // The optimum's canonical analysis: the corrected force surface has a
     // saddle inside the box (an independent recomputation gave coded (0.50,
     // 0.09, 0.46, 0.31), 4.789, eigenvalues -0.282, -0.159, -0.046, +0.028).
@@ -388,4 +425,134 @@ TEST_CASE("calibrate: a rebuilt model or program reruns the cached runs", "[stud
     CHECK(runs() == 17);
     REQUIRE(run_calibration(tmp / "study.yaml", {1, true}, log) == 0);
     CHECK(runs() == 20);
+}
+
+TEST_CASE("calibrate: stage mistakes are refused before any run, at their line", "[study][calibrate]")
+{
+    TempDir tmp("stage_checks");
+    spit(tmp / "model.sh", "#!/bin/sh\necho run >> " + (tmp / "count.txt").string() +
+                               "\necho '{\"peak_force\": {\"measured\": 4}}' > summary.json\n");
+    spit(tmp / "base.yaml", "model:\n  a: 0\n  b: 0\n  c: 0\n");
+    const std::string head =
+        "target: {value: 4.0}\n"                                                              // 1
+        "output: out\n"                                                                       // 2
+        "factors:\n"                                                                          // 3
+        "  - {name: A, key: model.a, low: 0, high: 0.4}\n"                                    // 4
+        "  - {name: B, key: model.b, low: 0, high: 0.4}\n"                                    // 5
+        "  - {name: C, key: model.c, low: 0, high: 1}\n"                                      // 6
+        "response:\n  name: F\n  base: base.yaml\n  command: [/bin/sh, " + (tmp / "model.sh").string() +
+        ", '{input}']\n  observable: peak_force.measured\n"                                   // 7-11
+        "stages:\n"                                                                           // 12
+        "  - {name: screening, type: pb, factors: [A, B]}\n";                                 // 13
+    auto refused = [&](const std::string& stages) {
+        spit(tmp / "study.yaml", head + stages);
+        std::ostringstream log;
+        std::string what = "(accepted)";
+        try {
+            run_calibration(tmp / "study.yaml", {}, log);
+        } catch (const std::exception& e) {
+            what = e.what();
+        }
+        CHECK(!std::filesystem::exists(tmp / "count.txt"));  // before any run
+        return what;
+    };
+    // A factor named twice (it was analysed as two factors, one of them never set).
+    CHECK_THAT(refused("  - {name: s2, type: pb, factors: [A, B, A]}\n"),
+               Catch::Contains("study.yaml:14: stages[1].factors[2]: factor 'A' is listed twice in this stage"));
+    // Saturated screening: no error degree of freedom left for the t tests
+    // (found after all runs before).
+    CHECK_THAT(refused("  - {name: s2, type: factorial, factors: [A, B, C], generators: [\"C=AB\"]}\n"),
+               Catch::Contains("study.yaml:14: stages[1].factors: 3 factors in the 4 runs of this fractional factorial "
+                               "leave no degree of freedom for the error of the main effects (at most 2 factors)"));
+    // A Box-Behnken design needs 3 factors (found when the stage was reached).
+    CHECK_THAT(refused("  - {name: rs, type: bbd, factors: [A, B]}\n"),
+               Catch::Contains("study.yaml:14: stages[1].factors: ") && Catch::Contains("Box-Behnken"));
+    // A path factor the screening did not estimate, named at its list item;
+    // without a factors key the stage line is named.
+    CHECK_THAT(refused("  - {name: path, type: steepest, from: screening, factors: [A, C]}\n"),
+               Catch::Contains("study.yaml:14: stages[1].factors[1]: factor 'C' was not in stage 'screening'"));
+    CHECK_THAT(refused("  - {name: path, type: steepest, from: screening}\n"),
+               Catch::Contains("study.yaml:14: stages[1]: factor 'C' was not in stage 'screening' (give factors:"));
+}
+
+TEST_CASE("calibrate: tables in the wrong units, non-finite values and a wrong run count", "[study][calibrate]")
+{
+    TempDir tmp("table_checks");
+    const std::string head = "target: {value: 4.0}\noutput: out\nfactors:\n"
+                             "  - {name: A, low: 1e11, high: 1e12}\n"
+                             "  - {name: B, low: 0.1, high: 0.5}\n"
+                             "response: {name: F}\n"
+                             "stages:\n";
+    auto refused = [&](const std::string& table, const std::string& stage) {
+        spit(tmp / "t.csv", table);
+        spit(tmp / "study.yaml", head + stage);
+        std::ostringstream log;
+        try {
+            run_calibration(tmp / "study.yaml", {}, log);
+        } catch (const std::exception& e) {
+            return std::string(e.what());
+        }
+        return std::string("(accepted)");
+    };
+    const std::string path_actual = "run,A,B,F\n1,3e11,0.2,4.5\n2,5e11,0.25,4.2\n3,7e11,0.3,3.9\n";
+    // A path in actual units read as coded (the default): values of 1e11 coded.
+    CHECK_THAT(refused(path_actual, "  - {name: path, type: steepest, table: t.csv}\n"),
+               Catch::Contains("study.yaml:8: stages[0].table: ") && Catch::Contains("t.csv:2: column 'A': the coded value 3e+11 "
+                               "is outside the accepted [-10, 10]; is the table in actual units? (units: actual)"));
+    // Read as actual, it is accepted; the path's best point is run 3 (3.9).
+    REQUIRE(refused(path_actual, "  - {name: path, type: steepest, table: t.csv, units: actual}\n") == "(accepted)");
+    // Actual values far outside the box.
+    CHECK_THAT(refused("A,B,F\n3e11,0.2,4.5\n5e13,0.25,4.2\n", "  - {name: path, type: steepest, table: t.csv, units: actual}\n"),
+               Catch::Contains("t.csv:3: column 'A': the actual value 5e+13 is 109.9 in coded units of the box 1e+11 .. 1e+12"));
+    // nan in a response or a factor column, named at its line.
+    CHECK_THAT(refused("A,B,F\n0.5,0.2,4.5\n1,0.25,nan\n", "  - {name: path, type: steepest, table: t.csv}\n"),
+               Catch::Contains("t.csv:3: column 'F': the response nan is not a finite number"));
+    CHECK_THAT(refused("A,B,F\n# a comment line\n0.5,inf,4.5\n", "  - {name: path, type: steepest, table: t.csv}\n"),
+               Catch::Contains("t.csv:3: column 'B': inf is not a finite number"));
+    // A 12-run table given to a stage that says 20 runs.
+    std::string pb = "A,B,F\n";
+    for (int i = 0; i < 12; ++i) pb += std::string(i % 2 ? "1" : "-1") + "," + (i % 4 < 2 ? "1" : "-1") + "," + std::to_string(4 + 0.1 * i) + "\n";
+    REQUIRE(refused(pb, "  - {name: s, type: pb, table: t.csv}\n") == "(accepted)");
+    CHECK_THAT(refused(pb, "  - {name: s, type: pb, runs: 20, table: t.csv}\n"),
+               Catch::Contains("study.yaml:8: stages[0].runs: the stage says 20 runs, the table t.csv has 12"));
+}
+
+TEST_CASE("calibrate: a response-surface box from a path is centred on the best path point", "[study][calibrate]")
+{
+    TempDir tmp("box_from");
+    spit(tmp / "model.sh",
+         "#!/bin/sh\n"
+         "awk '{gsub(\":\",\"\",$1); v[$1]=$2} END {a=v[\"a\"]; b=v[\"b\"]; c=v[\"c\"];"
+         " printf \"{\\\"peak_force\\\": {\\\"measured\\\": %.12g}}\\n\", 3+2*a-1.5*a*a+0.5*b+0.3*a*b+0.1*c+0.2*c*c}' \"$1\" > summary.json\n");
+    spit(tmp / "base.yaml", "model:\n  a: 0\n  b: 0\n  c: 0\n");
+    // A path stopped at A's upper bound (coded 1) from its second point on;
+    // B and C go on. The best point (F nearest 4.0) is the second: its
+    // neighbours lie 0.5 coded before it (A) and at the same A after it.
+    spit(tmp / "path.csv", "A,B,C,F\n0.5,0.2,0.1,3.0\n1,0.4,0.2,3.98\n1,0.6,0.3,4.5\n1,0.8,0.4,5.0\n");
+    spit(tmp / "study.yaml",
+         "target: {value: 4.0}\noutput: out\nfactors:\n"
+         "  - {name: A, key: model.a, low: 0, high: 0.4}\n"
+         "  - {name: B, key: model.b, low: 0, high: 0.4}\n"
+         "  - {name: C, key: model.c, low: 0, high: 1}\n"
+         "response:\n  name: F\n  base: base.yaml\n  command: [/bin/sh, " + (tmp / "model.sh").string() +
+             ", '{input}']\n  observable: peak_force.measured\n"
+         "stages:\n"
+         "  - {name: path, type: steepest, table: path.csv}\n"
+         "  - {name: surface, type: bbd, box_from: path, allow_design_errors: true}\n");
+    std::ostringstream log;
+    REQUIRE(run_calibration(tmp / "study.yaml", {}, log) == 0);
+    INFO(log.str());
+    const auto f = dem::io::read_json(tmp / "out/surface/analysis.json").at("factors").as_array();
+    REQUIRE(f.size() == 3);
+    // A: best at coded 1 (actual 0.4), half-width 0.5 coded (0.1): 0.3 .. 0.5,
+    // not the neighbours' 0.3 .. 0.4; B: coded 0.4 +- 0.2 (0.04): 0.24 .. 0.32;
+    // C: coded 0.2 +- 0.1 (0.05): 0.55 .. 0.65 (actual 0.5 + 0.5 c).
+    const double expect[3][2] = {{0.3, 0.5}, {0.24, 0.32}, {0.55, 0.65}};
+    for (int k = 0; k < 3; ++k) {
+        INFO(f[k].at("name").as_string());
+        CHECK(f[k].at("low").as_double() == Approx(expect[k][0]).epsilon(1e-12));
+        CHECK(f[k].at("high").as_double() == Approx(expect[k][1]).epsilon(1e-12));
+    }
+    CHECK_THAT(log.str(), Catch::Contains("A: the box centred on the best path point, 0.3 .. 0.5, reaches beyond the "
+                                          "screening range 0 .. 0.4"));
 }

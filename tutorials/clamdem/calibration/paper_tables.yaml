@@ -19,6 +19,11 @@ stages:
     type: pb
     runs: 12
     table: tables/table4_plackett_burman.csv
+  - name: screening_reduced         # Table 4 again, the four largest effects only: the other
+    type: pb                        # four columns pooled into the error (7 df, as Design-Expert
+    runs: 12                        # does with the terms left out of the model)
+    factors: [X1, X3, X6, X7]
+    table: tables/table4_plackett_burman.csv
   - name: path                      # Table 5: actual values along the path
     type: steepest
     from: screening                 # also prints the true steepest-ascent path for comparison

@@ -84,6 +84,7 @@ std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path
 struct CsvTable {
     std::vector<std::string> header;
     std::vector<std::vector<double>> rows;
+    std::vector<std::size_t> line;  ///< the file line (1-based) of each row
 
     /// Index of a column; throws IoError listing the valid names if absent.
     std::size_t column_index(std::string_view name) const;
