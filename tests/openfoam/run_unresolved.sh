@@ -41,6 +41,7 @@
 #      also with voidFraction centre, whose points lie on the processor
 #      boundary (2 steps: bed force and smallest void fraction);
 #    - a restart after the particle file's `fixed` column changed is refused;
+#    - two-way (Model A) coupling on a dynamic mesh is refused;
 #    - the same bed with explicit momentum exchange (serial): Ergun within
 #      5 %, momentum defect <= 1e-12.
 # Exits non-zero with a message on the first failure.
@@ -222,6 +223,16 @@ rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
 sed -i 's/^\( *\)voidFraction \+centre;/\1voidFraction divided;\n\1dividedCoeffs { divison 6; }/' "$g/constant/demCouplingProperties"
 grep -q "dividedCoeffs { divison 6; }" "$g/constant/demCouplingProperties" || fail "cannot set dividedCoeffs"
 refused "$g" "Unknown keyword divison (line" "a misspelt keyword in dividedCoeffs"
+# Two-way coupling solves the Model A equations, which have no mesh motion:
+# a dynamic mesh is refused (it was moved while the equations ignored it).
+rm -rf "$g" && cp -r "$run/settlingMesh" "$g"
+sed -i 's/^\( *\)coupling \+oneWay;/\1coupling twoWay;/' "$g/constant/demCouplingProperties"
+grep -q "coupling  *twoWay;" "$g/constant/demCouplingProperties" || fail "cannot set coupling twoWay"
+printf '%s\n' 'FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }' \
+    'dynamicFvMesh dynamicMotionSolverFvMesh;' 'motionSolver solidBody;' \
+    'solidBodyMotionFunction linearMotion;' 'velocity (0 0 0);' > "$g/constant/dynamicMeshDict"
+refused "$g" "Model A equations, which have no mesh motion and no MRF, but constant/dynamicMeshDict selects the dynamic mesh dynamicMotionSolverFvMesh" \
+    "a dynamic mesh with two-way (Model A) coupling"
 # Starting over from t = 0 after an edit of the DEM case: the checkpoint 0.bin
 # the first run wrote is its initial state, so the DEM is built again from
 # the edited particle file (it resumed from 0.bin, and the edit was lost).

@@ -1,6 +1,6 @@
 #!/bin/bash
 # clamfoam test: the command lines of the Allrun scripts (top level and every
-# tutorial). Each must refuse an unknown option (exit 2, naming it) and print
+# tutorial) and Alltest's --help. Each must refuse an unknown option (exit 2, naming it) and print
 # its usage for --help (exit 0), before it runs or installs anything; the
 # options that take a value must refuse to go without one (exit 2). No case
 # is run: every call here stops at the command line.
@@ -30,6 +30,9 @@ for s in "${scripts[@]}"; do
     expect 2 "unknown option '--no-such-option'" "$s" --no-such-option
     expect 0 "[Uu]sage" "$s" --help
 done
+# Alltest passes its options to ctest, but --help is its own: the usage, and
+# nothing installed or built (it started the whole build).
+expect 0 "Every option is passed to ctest" Alltest --help
 # Options that take a value, given last without it, or followed by another option.
 expect 2 "--pressure needs a value" tutorials/demPimpleFoam/clamJet/Allrun --quick --pressure
 expect 2 "--np needs a value" tutorials/demPimpleFoam/clamJet/Allrun --np --quick

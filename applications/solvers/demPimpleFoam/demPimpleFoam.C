@@ -59,7 +59,8 @@ Description
     CFDEMcoupling's "Model A" equations instead (UEqnA.H, pEqnA.H): the
     void fraction alpha in continuity and momentum, -alpha grad(p), the
     stress div(alpha R_eff) and the implicit drag exchange -Ksl (U - Us).
-    That branch has no MRF and no mesh motion.
+    That branch has no MRF and no mesh motion: a case that asks for either
+    is refused at start-up.
 
     After each step it prints the share of the run done, the wall time so far
     and an estimate of the time left (printProgress.H).
@@ -173,6 +174,30 @@ int main(int argc, char *argv[])
                 << " system/controlDict, or the file it includes it from)"
                 << endl;
         }
+    }
+
+    // The Model A equations (UEqnA.H, pEqnA.H) have no mesh motion and no
+    // MRF: refuse a case that asks for either rather than ignore it
+    if (coupling.modelA() && (mesh.dynamic() || MRF.active()))
+    {
+        FatalErrorInFunction
+            << "demCoupling mode unresolved with two-way coupling solves the"
+            << " Model A equations, which have no mesh motion and no MRF,"
+            << " but ";
+        if (mesh.dynamic())
+        {
+            FatalError
+                << "constant/dynamicMeshDict selects the dynamic mesh "
+                << mesh.type();
+        }
+        else
+        {
+            FatalError<< "constant/MRFProperties has active zones";
+        }
+        FatalError
+            << nl << "    Use a static mesh without MRF, or one-way"
+            << " coupling (unresolvedCoeffs { coupling oneWay; })"
+            << exit(FatalError);
     }
 
     Info<< "\nStarting time loop\n" << endl;

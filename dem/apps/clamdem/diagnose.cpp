@@ -207,7 +207,33 @@ int cmd_diagnose(int argc, char** argv)
         u[i] = study::record_uncertainty(data.records[i]);
         (held_out(data.records[i], holdouts) ? hold : fit).push_back(i);
     }
-    if (!holdouts.empty() && hold.empty()) throw InputError("--holdout: no record matches the held-out conditions");
+    // Each --holdout names a condition of the data and one of its values.
+    for (const auto& h : holdouts) {
+        std::set<std::string> names, values;
+        for (const auto& r : data.records) {
+            for (const auto& [n, v] : r.labels) {
+                names.insert(n);
+                if (n == h.name) values.insert(v);
+            }
+            for (const auto& [n, v] : r.conditions) {
+                names.insert(n);
+                if (n == h.name) values.insert(format_number(v));
+            }
+        }
+        const auto list = [](const std::set<std::string>& x) {
+            std::string l;
+            for (const auto& e : x) l += (l.empty() ? "" : ", ") + e;
+            return l;
+        };
+        if (!names.count(h.name))
+            throw UsageError("clamdem diagnose: --holdout " + h.name + "=" + h.value + ": the data (" + files[1] +
+                             ") have no condition '" + h.name + "'; their conditions: " + list(names));
+        bool any = false;
+        for (std::size_t i : hold) any = any || held_out(data.records[i], {h});
+        if (!any)
+            throw UsageError("clamdem diagnose: --holdout " + h.name + "=" + h.value + ": no record of the data (" +
+                             files[1] + ") has " + h.name + " = " + h.value + "; its values there: " + list(values));
+    }
     const std::size_t p = model.parameters.size();
     if (fit.size() < p + 3)
         throw InputError("diagnose: " + std::to_string(fit.size()) + " records to fit " + std::to_string(p) +

@@ -174,7 +174,7 @@ int cmd_run(int argc, char** argv)
         }
         series.row(row);
     };
-    const long total = static_cast<long>(std::ceil((rs.end_time - sim.time()) / sim.settings.time_step - 1e-9));
+    const long total = steps_until(rs.end_time, sim.time(), sim.settings.time_step);
     const long every_vtk = std::max(1L, std::lround(rs.vtk_interval / sim.settings.time_step));
     const long every_csv = std::max(1L, std::lround(rs.csv_interval / sim.settings.time_step));
     const long every_chk = rs.checkpoint_interval > 0 ? std::max(1L, std::lround(rs.checkpoint_interval / sim.settings.time_step)) : 0;

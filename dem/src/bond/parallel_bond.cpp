@@ -230,8 +230,10 @@ std::size_t update_parallel_bonds(BondStore& bonds, const ParticleStore& p,
             const bond_kernel::HistoryColumns h = history_from(bonds, k0);
             bond_kernel::carry_history(s, m, h, dt);
             bond_kernel::increment_and_load(s, m, h, &bonds.radius[k0], dt, abs_tension, any_damping);
-            // The strengths with their modifiers, and breakage (on the state
-            // before this update, which store_history then overwrites).
+            // The strengths with their modifiers, and breakage, on this
+            // update's stresses (s.u); the energy a broken bond releases is
+            // that of its history before this update (bonds.Fn, .Fs, .Mt, .Mb,
+            // which store_history then overwrites).
             // Without modifiers, a vector test finds the blocks where no bond breaks.
             int breaking = scatter || any_rate;
             if (!breaking) {

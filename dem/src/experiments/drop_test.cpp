@@ -332,7 +332,7 @@ DropResult run_drop(Simulation& sim, const DropSettings& s, const std::function<
         r.support_impulse = support->support_impulse();
     }
     r.e_eff = r.v_before != 0 ? r.v_after / -r.v_before : 0;
-    r.rebound_height = r.separated && r.v_after > 0 ? r.v_after * r.v_after / (2 * 9.81) : 0;
+    r.rebound_height = r.separated && r.v_after > 0 ? r.v_after * r.v_after / (2 * g_earth) : 0;
     r.energy_after = sim.energies();
     r.measured = apply_chain(s.chain, 0.0, r.force_dt, r.force);
     r.broken_by_type = sim.broken_by_type();

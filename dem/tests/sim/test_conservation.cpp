@@ -749,3 +749,21 @@ TEST_CASE("Input guards: time step, radius, NaN, missing interaction", "[sim]")
         CHECK_THROWS_WITH(s.initialise(), Catch::Contains("[a, b]"));
     }
 }
+
+TEST_CASE("The steps to an end time: a summed clock's round-off adds no step", "[sim]")
+{
+    // The clock after 8000 steps of 5e-8 s (as Simulation sums it) lies
+    // below 8000 x 5e-8 = 4e-4 s; to 4.5e-4 s there are 1000 steps, as in
+    // the uninterrupted run of 9000 (a restart from the 8000th ran 1001).
+    double t = 0;
+    for (int k = 0; k < 8000; ++k) t += 5e-8;
+    REQUIRE(t != 4e-4);
+    CHECK(steps_until(4.5e-4, t, 5e-8) == 1000);
+    CHECK(steps_until(4.5e-4, 0.0, 5e-8) == 9000);
+    // Not a whole number of steps: the last one reaches past the end.
+    CHECK(steps_until(4.5e-4 + 1e-9, t, 5e-8) == 1001);
+    CHECK(steps_until(1e-7, 0.0, 3e-8) == 4);
+    // Nothing left.
+    CHECK(steps_until(4e-4, 4e-4, 5e-8) == 0);
+    CHECK(steps_until(3e-4, 4e-4, 5e-8) == 0);
+}

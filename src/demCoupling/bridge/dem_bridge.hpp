@@ -26,8 +26,10 @@
 /// The calls of a fluid step (assign, accumulate, apply, advance,
 /// holder_reaction) make no heap allocation once the first has sized their
 /// scratch (tests/coupling/test_bridge_allocation.cpp).
-/// Errors are thrown as std::runtime_error with a message meant for the
-/// user; the OpenFOAM side turns them into FatalError.
+/// Errors are thrown as std::exception subclasses (std::runtime_error and
+/// dem's InputError/StateError; std::logic_error for a call out of order)
+/// with a message meant for the user; the OpenFOAM side turns them into
+/// FatalError.
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -41,7 +43,7 @@ struct DemBridgeSettings {
                                      ///< (unresolved coupling: the case's particles, no surface)
     double rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< R, row major (model -> world)
     double position[3] = {0, 0, 0};  ///< world position of the model origin (centre of mass), m
-    std::string holder_type = "fixedParticles";  ///< "fixedParticles", "wall" or "none"
+    std::string holder_type = "none";  ///< "fixedParticles", "wall" or "none" (as demCouplingProperties without holder)
     bool holder_box_given = false;   ///< fixedParticles: select by a model-frame box ...
     double holder_box_min[3] = {0, 0, 0}, holder_box_max[3] = {0, 0, 0};  ///< m, model frame
     std::string holder_wall;         ///< wall: its name in the case YAML

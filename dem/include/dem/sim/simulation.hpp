@@ -17,9 +17,9 @@
 /// evaluated from x^2 by its Taylor series where x < 1e-2 (exact to double
 /// precision there: the first omitted term is below 1e-24), else by libm.
 ///
-/// Forces on a particle are gathered from per-pair results in the order of
-/// the partner's global id (contacts, then bonds), then walls, gravity and
-/// the external (fluid) load. Each pair and bond is computed independently,
+/// The force on a particle starts from gravity and the external (fluid)
+/// load, m g + f_ext; the per-pair results are added to it in the order of
+/// the partner's global id (contacts, then bonds), then the walls'. Each pair and bond is computed independently,
 /// so the results are bit-identical for any OpenMP thread count and any
 /// storage order of the particles. Wall loads and the external work are
 /// summed over fixed blocks of 256 particles and then over the blocks in
@@ -91,6 +91,7 @@
 #include "dem/neighbour/cell_list.hpp"
 #include "dem/walls/walls.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
@@ -167,6 +168,16 @@ struct TimeStepReport {
         return bond_translational.value < rayleigh.value ? bond_translational : rayleigh;
     }
 };
+
+/// The steps of dt from time t to t_end (none if t_end <= t). A count within
+/// 1e-6 of a whole number is that number: the clock sums the steps, so after
+/// thousands of them the time lies some 1e-9 steps off step x dt, and a
+/// restart would run one step more than the uninterrupted run.
+inline long steps_until(double t_end, double t, double dt)
+{
+    const double n = (t_end - t) / dt;
+    return n > 1e-6 ? static_cast<long>(std::ceil(n - 1e-6)) : 0;
+}
 
 struct Energies {
     double kinetic_translational = 0, kinetic_rotational = 0;

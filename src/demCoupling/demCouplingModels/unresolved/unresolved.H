@@ -61,7 +61,7 @@ Description
     \f$ \bar U_i = \sum_k w_{ik} U_{c(k)} \f$ (likewise alpha, grad p,
     div tau). Hence the momentum the fluid loses, sum_c rho V_c (K_sl U -
     K_sl U_s)_c, equals the drag the particles gain, sum_i beta_i (U_i -
-    v_i), to round-off; the log and clamLoads.dat (column forceDefect) show
+    v_i), to round-off; the log and particleLoads.dat (column forceDefect) show
     the relative difference every step.
 
     Implicit momentum coupling and the order of a step (demPimpleFoam):
