@@ -22,17 +22,7 @@
 //     again, chi2 and EBIC before and after, and the error on the held-out
 //     conditions. `refinement_runs` in diagnosis.json counts the refinement's
 //     run sets, not the held-out one.
-// Options:
-//   --holdout NAME=VALUE   hold out the records at this condition (repeatable;
-//                          e.g. height=1.15 or orientation=dorsal); they are not
-//                          used for fitting, only for the before/after error
-//   --candidates A,B,..    the candidate effects (default: every registered
-//                          effect not already on in the model)
-//   --without A,B,..       leave these out of the candidates
-//   --bootstrap B          resamples, 20 to 100000 (default 200); --seed S (default 1)
-//   --no-confirm           skip the confirmation runs
-//   --output DIR           default: diagnose
-//   --parallel N, --quiet
+// Options: `clamdem diagnose --help` (the text in run_diagnose below).
 // Writes into DIR: report.html, diagnosis.json, ranked.csv, signatures.csv
 // (the standardised residuals, sensitivities and signatures of the fitted
 // records),
@@ -160,7 +150,20 @@ int cmd_diagnose(int argc, char** argv)
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-h" || a == "--help") {
-            std::cout << usage;
+            std::cout << usage
+                      << "  Which missing physical effect explains the misfit of MODEL.yaml (a comparison model) to\n"
+                         "  DATA.yaml (measurements): each candidate effect's signature against the recalibrated\n"
+                         "  residuals, ranked, then confirmed with the leading effect switched on.\n"
+                         "  --holdout NAME=VALUE  hold out the records at this condition (repeatable; e.g. height=1.15,\n"
+                         "                        orientation=dorsal): not fitted, only the before/after error\n"
+                         "  --candidates A,B      the candidate effects (default: every effect not on in the model;\n"
+                         "                        clamdem compare --list-effects)\n"
+                         "  --without A,B         leave these out of the candidates\n"
+                         "  --bootstrap B         resamples, 20 to 100000 (default 200); --seed S (default 1)\n"
+                         "  --no-confirm          skip the confirmation runs\n"
+                         "  --output DIR          default: diagnose (report.html, diagnosis.json, ranked.csv,\n"
+                         "                        signatures.csv, residuals_<observable>.svg)\n"
+                         "  Exit status 0 whatever the verdict; 2 a bad option; 3 a bad file.\n";
             return 0;
         } else if (a == "--holdout") {
             const std::string h = option_value("diagnose", argc, argv, i);
@@ -217,7 +220,7 @@ int cmd_diagnose(int argc, char** argv)
             }
             for (const auto& [n, v] : r.conditions) {
                 names.insert(n);
-                if (n == h.name) values.insert(format_number(v));
+                if (n == h.name) values.insert((std::ostringstream() << v).str());
             }
         }
         const auto list = [](const std::set<std::string>& x) {

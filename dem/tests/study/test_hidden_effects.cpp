@@ -183,6 +183,22 @@ TEST_CASE("hidden effects: omission", "[.][hidden-effects]")
     const std::string log((std::istreambuf_iterator<char>(in)), {});
     CHECK(log.find("no candidate effect is left to test") != std::string::npos);
     CHECK(!fs::exists(work / "diagnose_none" / "diagnosis.json"));
+    // A --holdout condition the data lack, or a value they lack: exit 2,
+    // naming what the data hold (it was "no record matches", exit 3).
+    auto diag_log = [&](const std::string& args) {
+        const int rc = sh("cd \"" + work.string() + "\" && " + exe() + " diagnose model.yaml data_omission/measurements.yaml " +
+                          args + " --output diagnose_bad > log.diagnose_bad 2>&1");
+        std::ifstream f(work / "log.diagnose_bad");
+        return std::to_string(rc) + " " + std::string((std::istreambuf_iterator<char>(f)), {});
+    };
+    CHECK_THAT(diag_log("--holdout heigth=1.15"),
+               Catch::StartsWith("2 ") && Catch::Contains("--holdout heigth=1.15: the data (data_omission/measurements.yaml) "
+                                                          "have no condition 'heigth'; their conditions: height, orientation"));
+    CHECK_THAT(diag_log("--holdout height=1.2"),
+               Catch::StartsWith("2 ") && Catch::Contains("no record of the data (data_omission/measurements.yaml) has "
+                                                          "height = 1.2; its values there: 0.95, 1.05, 1.15, 1.25, 1.35"));
+    CHECK_THAT(diag_log("--holdout orientation=upside"),
+               Catch::StartsWith("2 ") && Catch::Contains("its values there: dorsal, flat"));
     // A model with every effect already on leaves nothing to test either:
     // the model's fault (exit 3, its file named), not the options'.
     {
