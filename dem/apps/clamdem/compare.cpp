@@ -67,6 +67,7 @@ int cmd_compare(int argc, char** argv)
     }
     const study::ComparisonModel model = load_model(files[0], parallel);
     const study::MeasurementSet data = study::read_measurements(files[1]);
+    study::check_drop_observables(data);
     const auto conditions = study::conditions_of(data);
     std::vector<study::Variant> variants = {{"model", {}, {}, {}}};
     if (!with.empty()) {

@@ -22,7 +22,7 @@
 //     again, chi2 and EBIC before and after, and the error on the held-out
 //     conditions. `refinement_runs` in diagnosis.json counts the refinement's
 //     run sets, not the held-out one.
-// Options: `clamdem diagnose --help` (the text in run_diagnose below).
+// Options: `clamdem diagnose --help` (the text in cmd_diagnose below).
 // Writes into DIR: report.html, diagnosis.json, ranked.csv, signatures.csv
 // (the standardised residuals, sensitivities and signatures of the fitted
 // records),
@@ -203,6 +203,7 @@ int cmd_diagnose(int argc, char** argv)
     std::ostream* progress = quiet ? nullptr : &std::cerr;
     const study::ComparisonModel model = load_model(files[0], parallel);
     const study::MeasurementSet data = study::read_measurements(files[1]);
+    study::check_drop_observables(data);
     const auto conds = study::conditions_of(data);
     std::vector<std::size_t> fit, hold;
     std::vector<double> u(data.records.size());

@@ -123,6 +123,18 @@ const std::vector<std::string>& drop_observables()
     return names;
 }
 
+void check_drop_observables(const MeasurementSet& data)
+{
+    const auto& known = drop_observables();
+    for (const auto& r : data.records) {
+        if (std::find(known.begin(), known.end(), r.observable) != known.end()) continue;
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        throw InputError((r.observable_where.empty() ? r.where : r.observable_where) + ": '" + r.observable +
+                         "' is not an observable of the drop test, which the model is run as; valid: " + list);
+    }
+}
+
 std::string Condition::text() const
 {
     std::string t;

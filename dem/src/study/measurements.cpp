@@ -110,6 +110,7 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             return col.at(name);
         };
         const std::string observable = tb.required("observable").str();
+        const std::string observable_where = tb.child("observable").where();
         const Unit& vu = unit_for(tb.required("unit"), observable);
         const std::string unit = si_unit(vu);  // the values are converted to it
         const std::size_t cv = column(tb.required("value"));
@@ -157,6 +158,7 @@ MeasurementSet read_measurements(const std::filesystem::path& file)
             m.observable = observable;
             m.unit = unit;
             m.where = here;
+            m.observable_where = observable_where;
             const double f = vu.factor;  // to SI (counts are counts)
             m.value = f * num(cv);
             const double n = num(cn);

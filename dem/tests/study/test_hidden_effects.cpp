@@ -199,6 +199,28 @@ TEST_CASE("hidden effects: omission", "[.][hidden-effects]")
                                                           "height = 1.2; its values there: 0.95, 1.05, 1.15, 1.25, 1.35"));
     CHECK_THAT(diag_log("--holdout orientation=upside"),
                Catch::StartsWith("2 ") && Catch::Contains("its values there: dorsal, flat"));
+    // A misspelt observable in the data is named at its line before any run
+    // (it was found after all the simulations).
+    {
+        fs::create_directories(work / "data_badobs");
+        for (const char* f : {"peak_force_measured.csv", "impulse.csv", "contact_duration.csv", "rebound_height.csv"})
+            fs::copy_file(work / "data_omission" / f, work / "data_badobs" / f, fs::copy_options::overwrite_existing);
+        std::ifstream f(work / "data_omission" / "measurements.yaml");
+        std::string text((std::istreambuf_iterator<char>(f)), {});
+        const std::string from = "observable: peak_force_measured";
+        REQUIRE(text.find(from) != std::string::npos);
+        text.replace(text.find(from), from.size(), "observable: peak_forse_measured");
+        std::ofstream(work / "data_badobs" / "measurements.yaml") << text;
+        for (const char* cmd : {"compare", "diagnose"}) {
+            INFO(cmd);
+            CHECK(sh("cd \"" + work.string() + "\" && " + exe() + " " + cmd +
+                     " model.yaml data_badobs/measurements.yaml --output badobs > log.badobs 2>&1") == 3);
+            std::ifstream lf(work / "log.badobs");
+            const std::string blog((std::istreambuf_iterator<char>(lf)), {});
+            CHECK(blog.find("data_badobs/measurements.yaml:9: tables[0].observable: 'peak_forse_measured' is not an "
+                            "observable of the drop test") != std::string::npos);
+        }
+    }
     // A model with every effect already on leaves nothing to test either:
     // the model's fault (exit 3, its file named), not the options'.
     {

@@ -85,6 +85,11 @@ YAML::Node drop_with_parameters(const ComparisonModel& m);
 /// The names of the observables a drop run predicts.
 const std::vector<std::string>& drop_observables();
 
+/// InputError at the first record whose observable is not a drop-test
+/// observable (the line of its `observable:` key, the valid names): found
+/// before any run.
+void check_drop_observables(const MeasurementSet& data);
+
 struct Condition {
     std::map<std::string, double> values;
     std::map<std::string, std::string> labels;

@@ -50,6 +50,7 @@ struct Measurement {
     double count = -1;                         ///< < 0: not given
     int n_specimens = 1;
     std::string where;                         ///< file:line it came from
+    std::string observable_where;              ///< file:line: key of its observable's name
 };
 
 struct MeasurementSet {
