@@ -51,6 +51,7 @@ struct Response {
     std::string input_file = "input.yaml";
     std::vector<std::string> command;
     std::string observable;
+    std::string observable_where;  // file:line: key, for a path the summaries lack
     int parallel = 1, threads_per_job = 0;
     double timeout = 0;
     fs::path cache;
@@ -185,6 +186,7 @@ Study parse_study(const fs::path& file)
             R.command = r.child("command").strings();
             if (R.command.empty()) r.child("command").fail("the command is empty");
             R.observable = r.required("observable").str();
+            R.observable_where = r.child("observable").where();
             // A program given with a relative path is relative to the study file.
             if (R.command[0].find('/') != std::string::npos && fs::path(R.command[0]).is_relative())
                 R.command[0] = (s.dir / R.command[0]).lexically_normal().string();
@@ -783,15 +785,22 @@ private:
         ro.label = stage;
         // The observable is read from each summary as its run ends: a wrong
         // one stops the study after one run.
-        ro.check = [&R](const io::Json& summary) {
+        std::string not_there;  // the check's reason, if the observable is not in a summary
+        ro.check = [&R, &not_there](const io::Json& summary) {
             try {
                 json_at_path(summary, R.observable).as_double();
                 return std::string();
             } catch (const std::exception& e) {
-                return "observable '" + R.observable + "': " + e.what();
+                not_there = e.what();
+                return "observable '" + R.observable + "': " + not_there;
             }
         };
         const auto res = run_jobs(jobs, ro);
+        // A run that succeeded without the observable: the study file's
+        // mistake (exit 3, its line), not a failed run.
+        if (!not_there.empty())
+            throw InputError(R.observable_where + ": '" + R.observable + "' is not in the runs' summary.json (stage '" +
+                             stage + "'): " + not_there);
         const std::string fail = failure_report(res);
         if (!fail.empty()) throw std::runtime_error("stage '" + stage + "': " + fail);
         std::vector<double> y;

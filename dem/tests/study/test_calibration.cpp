@@ -419,9 +419,12 @@ TEST_CASE("calibrate: a rebuilt model or program reruns the cached runs", "[stud
     std::string wrong = slurp(tmp / "study.yaml");
     wrong.replace(wrong.find("observable: f"), 13, "observable: g");
     spit(tmp / "wrong.yaml", wrong);
+    // It is the study file's mistake (an InputError, exit 3, at the line of
+    // response.observable), not a failed run.
     CHECK_THROWS_WITH(run_calibration(tmp / "wrong.yaml", {1, true}, log),
-                      Catch::Contains("1 of 4 runs failed (3 more not started after it)")
-                          && Catch::Contains("observable 'g'"));
+                      Catch::Contains("wrong.yaml:") &&
+                          Catch::Contains(": response.observable: 'g' is not in the runs' summary.json (stage '"));
+    CHECK_THROWS_AS(run_calibration(tmp / "wrong.yaml", {1, true}, log), dem::InputError);  // the cached run
     CHECK(runs() == 17);
     REQUIRE(run_calibration(tmp / "study.yaml", {1, true}, log) == 0);
     CHECK(runs() == 20);
