@@ -39,6 +39,13 @@ done
 for f in model.yaml particles.csv outer_surface.stl vtk/particles.vtp density.svg; do
     [ -s "$run/model_quick/$f" ] && echo "ok   model file $f" || { echo "FAIL missing model file $f"; fail=1; }
 done
+# The model's ParaView file names what its integers index, as the run frames
+# do: material 0 = shell ("shell" in character codes, then 0), 1 = flesh.
+vtp=$run/model_quick/vtk/particles.vtp
+grep -q 'Name="material_names" NumberOfTuples="2"' "$vtp" && grep -q '^ *115 104 101 108 108 0 102 108 101 115 104 0 *$' "$vtp" \
+    && grep -q 'Name="region_names" NumberOfTuples="4"' "$vtp" \
+    && echo "ok   model particles.vtp: material_names (shell, flesh) and region_names" \
+    || { echo "FAIL model particles.vtp has no material_names/region_names field data"; fail=1; }
 d=$run/quick/summary.json
 J=$(num "$d" impulse_N_s)
 check impulse_vs_momentum "$J" "$(num "$d" momentum_check_N_s)" 1e-3

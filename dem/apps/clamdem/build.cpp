@@ -220,6 +220,10 @@ void write_outputs(const std::filesystem::path& dir, const clam::ClamModel& m, c
         d.point_data.push_back(io::VtkArray::int32("region", 1, std::vector<std::int32_t>(m.region.begin(), m.region.end())));
         d.point_data.push_back(io::VtkArray::uint8("surface", 1, m.surface));
         d.point_data.push_back(io::VtkArray::float64("radius", 1, m.radius));
+        d.field_strings.emplace_back("material_names", m.material_names);  // `material` indexes it, as in run frames
+        std::vector<std::string> regions{"-1 flesh"};
+        for (int k = 0; k < clam::n_regions; ++k) regions.push_back(std::to_string(k) + " " + clam::region_name(k));
+        d.field_strings.emplace_back("region_names", regions);  // `region` value and name
         io::write_vtp(dir / "vtk" / "particles.vtp", d);
     }
     io::Json j = io::Json::object();
