@@ -1,31 +1,20 @@
 // Bond strength scatter (definitions in strength_scatter.hpp).
 #include "dem/bond/strength_scatter.hpp"
 
+#include "dem/core/splitmix.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace dem {
 
-namespace {
-
-// splitmix64 (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
-inline std::uint64_t mix(std::uint64_t z)
-{
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-}
-
-}  // namespace
-
 double bond_uniform(std::uint64_t seed, Id id_a, Id id_b)
 {
     const std::uint64_t lo = static_cast<std::uint64_t>(std::min(id_a, id_b));
     const std::uint64_t hi = static_cast<std::uint64_t>(std::max(id_a, id_b));
-    const std::uint64_t h = mix(mix(mix(seed) ^ lo) ^ hi);
-    return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;  // (0, 1), never 0 or 1
+    const std::uint64_t h = splitmix64_mix(splitmix64_mix(splitmix64_mix(seed) ^ lo) ^ hi);
+    return unit_open_interval(h);  // (0, 1), never 0 or 1
 }
 
 double weibull_unit_mean_scale(double m) { return 1.0 / std::tgamma(1.0 + 1.0 / m); }

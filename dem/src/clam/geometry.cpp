@@ -22,23 +22,6 @@ double shape_function(const ShellShape& s, const Vec3& p)
            std::pow(std::abs(p.y() / c), s.inflation_exponent);
 }
 
-void check_shape(const ShellShape& s, const std::string& where)
-{
-    auto range = [&](const char* key, double v, double lo, double hi) {
-        if (!(v >= lo && v <= hi)) {
-            std::ostringstream m;
-            m << where << ": " << key << " = " << v << " is outside the accepted range [" << lo << ", " << hi << "]";
-            throw InputError(m.str());
-        }
-    };
-    range("length", s.length, 1e-3, 1.0);
-    range("height", s.height, 1e-3, 1.0);
-    range("width", s.width, 1e-3, 1.0);
-    range("umbo_position", s.umbo_position, 0.25, 0.75);
-    range("outline_exponent", s.outline_exponent, 1.5, 4.0);
-    range("inflation_exponent", s.inflation_exponent, 1.2, 3.0);
-}
-
 io::TriangleMesh parametric_surface(const ShellShape& s, int subdivisions)
 {
     // Icosahedron, then midpoint subdivision on the unit sphere.

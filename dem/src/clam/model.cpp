@@ -124,23 +124,4 @@ ClamModel read_model(const std::filesystem::path& dir_or_yaml)
     return m;
 }
 
-std::vector<Index> place_model(const ClamModel& m, Simulation& sim, const Eigen::Matrix3d& R, const Vec3& position,
-                               Id first_id, int body)
-{
-    std::vector<int> mats;
-    for (const auto& name : m.material_names)
-        mats.push_back(sim.materials.require(name, "clam model " + (m.directory / "model.yaml").string()));
-    std::vector<Index> out;
-    out.reserve(m.size());
-    sim.particles.reserve(sim.particles.size() + m.size());
-    for (std::size_t i = 0; i < m.size(); ++i) {
-        const Vec3 p = R * (m.x[i] - m.centre_of_mass) + position;
-        const Index k = sim.particles.add(first_id + m.id[i], mats[m.material[i]], p, m.radius[i], m.contact_radius[i]);
-        sim.particles.region[k] = m.region[i];
-        sim.particles.body[k] = body;
-        out.push_back(k);
-    }
-    return out;
-}
-
 }  // namespace dem::clam

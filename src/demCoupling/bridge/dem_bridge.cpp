@@ -180,13 +180,9 @@ DemBridge::DemBridge(const DemBridgeSettings& settings) : impl_((dem::check_abi(
 
 DemBridge::~DemBridge() = default;
 
-std::size_t DemBridge::n_particles() const { return impl_->sim.particles.size(); }
-std::size_t DemBridge::n_bonds() const { return impl_->sim.bonds.size(); }
 std::size_t DemBridge::n_surface() const { return impl_->surface.size(); }
-std::size_t DemBridge::n_fixed() const { return impl_->fixed.size(); }
 double DemBridge::time() const { return impl_->sim.time(); }
 long DemBridge::step_index() const { return impl_->sim.step_index(); }
-double DemBridge::time_step() const { return impl_->sim.settings.time_step; }
 double DemBridge::case_time_step() const { return impl_->case_dt; }
 double DemBridge::allowed_time_step() const { return impl_->sim.time_step_report().allowed; }
 std::string DemBridge::time_step_limit() const

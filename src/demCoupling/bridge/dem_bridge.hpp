@@ -74,13 +74,9 @@ public:
     DemBridge& operator=(const DemBridge&) = delete;
 
     // Sizes and state
-    std::size_t n_particles() const;
-    std::size_t n_bonds() const;
     std::size_t n_surface() const;
-    std::size_t n_fixed() const;
     double time() const;            ///< DEM time, s
     long step_index() const;
-    double time_step() const;       ///< current DEM step, s
     double case_time_step() const;  ///< the step the case YAML asks for, s
     double allowed_time_step() const;  ///< safety x critical step, s
     std::string time_step_limit() const;  ///< what sets the critical step

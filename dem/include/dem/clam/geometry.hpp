@@ -43,9 +43,6 @@ double shape_function(const ShellShape& s, const Vec3& p);
 /// The closed outer surface, outward normals; `subdivisions` of the
 /// icosahedron (4: 5120 triangles, 5: 20480).
 io::TriangleMesh parametric_surface(const ShellShape& s, int subdivisions = 5);
-/// Throws InputError naming `where` and the key when a parameter is outside
-/// its accepted range.
-void check_shape(const ShellShape& s, const std::string& where);
 
 /// Signed depth below a closed triangle surface.
 class SurfaceDepth {

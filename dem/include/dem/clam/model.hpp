@@ -63,11 +63,4 @@ ClamModel read_model(const std::filesystem::path& dir_or_yaml);
 /// summary are written by the builder.
 void write_model(const std::filesystem::path& dir, const ClamModel& model);
 
-/// Adds the model's particles to `sim`: x_sim = R (x - c) + position, with c
-/// the centre of mass. Materials are looked up by name in sim.materials.
-/// Ids are first_id + model id; the body tag is set to `body`. Returns the
-/// storage indices of the added particles, in model order.
-std::vector<Index> place_model(const ClamModel& model, Simulation& sim, const Eigen::Matrix3d& R,
-                               const Vec3& position, Id first_id, int body);
-
 }  // namespace dem::clam

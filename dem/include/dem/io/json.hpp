@@ -46,7 +46,6 @@ public:
     bool is_null() const { return type() == Type::null; }
     bool is_bool() const { return type() == Type::boolean; }
     /// True for both doubles and integers.
-    bool is_number() const { return type() == Type::number || type() == Type::integer; }
     bool is_integer() const { return type() == Type::integer; }
     bool is_string() const { return type() == Type::string; }
     bool is_array() const { return type() == Type::array; }

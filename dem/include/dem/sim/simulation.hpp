@@ -276,10 +276,9 @@ public:
     /// How often the neighbour lists have been built (initialise() and each
     /// Verlet rebuild), for tests and diagnostics.
     std::size_t list_builds() const { return list_builds_; }
-    /// Time spent per phase since initialise() or reset_phase_times(), with
-    /// settings.phase_timers on (else all zero).
+    /// Time spent per phase since initialise(), with settings.phase_timers
+    /// on (else all zero).
     const PhaseTimes& phase_times() const { return phase_times_; }
-    void reset_phase_times() { phase_times_ = PhaseTimes{}; }
     /// Bond type index for a material pair, -1 when the pair does not bond.
     int bond_type_of(int mat_a, int mat_b) const;
 
