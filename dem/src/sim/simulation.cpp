@@ -744,13 +744,14 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
             // Wall-contact tally terms, linear in (v_i, w_i) at the end of the
             // step: normal D_n n.(v_i - u) -> An.v_i - cn; the tangential
             // force F (F_t or F_td) at lever a: F.(v_i + a w_i x n - u) ->
-            // B.v_i + C.w_i - c; rolling -M.w_i.
+            // B.v_i + C.w_i - c; rolling -M.(w_i - W), W the wall's spin:
+            // -Mr.w_i + mw (mw = sum M.W).
             bool wall_touch = false;
             Vec3 An = Vec3::Zero(), Bt = Vec3::Zero(), Ct = Vec3::Zero(), Bd = Vec3::Zero(), Cd = Vec3::Zero(),
                  Mr = Vec3::Zero();
-            double cn = 0, ct = 0, cd = 0, Es = 0;
+            double cn = 0, ct = 0, cd = 0, Es = 0, mw_spin = 0;
             auto wall_tally = [&](const HertzMindlinResult& hm, const Vec3& nrm, double ai, const Vec3& u,
-                                  const Vec3& M) {
+                                  const Vec3& M, const Vec3& spin) {
                 wall_touch = true;
                 An += hm.D_n * nrm;
                 cn += hm.D_n * nrm.dot(u);
@@ -761,6 +762,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
                 Cd += ai * nrm.cross(hm.F_td);
                 cd += hm.F_td.dot(u);
                 Mr += M;
+                mw_spin += M.dot(spin);
                 Es += hm.E_s;
             };
             Vec3 f = direct ? PF[i] : Vec3(p.mass[i] * g + PFE[i]);
@@ -820,7 +822,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
                                      mr);
                 f += F;
                 t += ai * nrm.cross(hm.F_t) + M;
-                if (tally) wall_tally(hm, nrm, ai, pl.velocity, M);
+                if (tally) wall_tally(hm, nrm, ai, pl.velocity, M, Vec3::Zero());
                 const Vec3 cp = p.x[i] + ai * nrm;
                 bw[w].force -= F;
                 bw[w].torque += (cp - pt).cross(-F) - M;
@@ -930,7 +932,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
                                          mc.mr[c]);
                     f += F;
                     t += ai * nrm.cross(hm.F_t) + M;
-                    if (tally) wall_tally(hm, nrm, ai, mw.velocity_at(cp, t_now), M);
+                    if (tally) wall_tally(hm, nrm, ai, mw.velocity_at(cp, t_now), M, mw.angular_velocity);
                     L.force -= F;
                     L.torque += (cp - centre).cross(-F) - M;
                 }
@@ -949,7 +951,7 @@ void Simulation::compute_forces(bool in_step, bool defer_kick)
                 tal[0] += An.dot(vi) - cn;
                 tal[1] += tang;
                 tal[2] += -(Bt.dot(vi) + Ct.dot(wi) - ct) - tang;
-                tal[3] += -Mr.dot(wi);
+                tal[3] += -Mr.dot(wi) + mw_spin;
                 tal[4] += Es;
             }
         }
