@@ -71,4 +71,19 @@ inline BondType bond_type(double Sn, double St, double sig, double tau, double l
     return t;
 }
 
+/// A 10 mm square mesh of material 1 in z = 0, turning about z at W rad/s.
+inline MeshWall turntable(double W)
+{
+    MeshWall mw;
+    mw.name = "table";
+    mw.material = 1;
+    const double L = 5e-3;
+    mw.vertices0 = {Vec3(-L, -L, 0), Vec3(L, -L, 0), Vec3(L, L, 0), Vec3(-L, L, 0)};
+    mw.triangles = {{0, 1, 2}, {0, 2, 3}};
+    mw.centre0 = Vec3::Zero();
+    mw.angular_velocity = Vec3(0, 0, W);
+    mw.vertices = mw.vertices0;
+    return mw;
+}
+
 }  // namespace dem::test

@@ -31,6 +31,26 @@ Simulation bonded(double Sn, double St, double sig, double tau, double dt, doubl
     REQUIRE(s.bonds.size() == 1);
     return s;
 }
+// Turns a pair (dt 1e-7 s) rigidly about z through its centre at 1000 rad/s,
+// to pi/2: positions, velocities and spins prescribed before each step.
+void turn_pair_rigidly(Simulation& s)
+{
+    const Vec3 c = 0.5 * (s.particles.x[0] + s.particles.x[1]);
+    const double w = 1000, hd = 0.5 * (s.particles.x[1] - s.particles.x[0]).norm();
+    const int steps = static_cast<int>(std::lround(0.5 * pi / (w * 1e-7)));
+    const double t0 = s.time();
+    for (int k = 0; k < steps; ++k) {
+        const double t = s.time() + 1e-7 - t0;
+        for (int i = 0; i < 2; ++i) {
+            const Vec3 rel = (i == 0 ? -1 : 1) * hd * Vec3(std::cos(w * t), std::sin(w * t), 0);
+            s.particles.v[i] = Vec3(0, 0, w).cross(rel);
+            s.particles.x[i] = c + rel - 1e-7 * s.particles.v[i];
+            s.particles.omega[i] = Vec3(0, 0, w);
+        }
+        s.step();
+    }
+}
+
 }  // namespace
 
 TEST_CASE("unequal head-on Hertz impact (R*, m*)", "[sim][closed-form]")
@@ -256,28 +276,12 @@ TEST_CASE("pair rolling torque is mu_r F_n R*", "[sim][closed-form]")
     CHECK(s.particles.torque[1].x() == Approx(mu_r * Fn * Rs).epsilon(1e-9));
 }
 
-namespace {
-MeshWall table(double W)
-{
-    MeshWall mw;
-    mw.name = "table";
-    mw.material = 1;
-    const double L = 5e-3;
-    mw.vertices0 = {Vec3(-L, -L, 0), Vec3(L, -L, 0), Vec3(L, L, 0), Vec3(-L, L, 0)};
-    mw.triangles = {{0, 1, 2}, {0, 2, 3}};
-    mw.centre0 = Vec3::Zero();
-    mw.angular_velocity = Vec3(0, 0, W);
-    mw.vertices = mw.vertices0;
-    return mw;
-}
-}  // namespace
-
 TEST_CASE("a turntable drags an off-axis sphere at mu g", "[sim][closed-form]")
 {
     const double r = 1e-3, mu = 0.5, g = 9.81;
     Simulation s;
     test::one_material(s, 2600, 1e8, 0.3, 0.5, mu, 0.0);
-    s.meshes.push_back(table(20));
+    s.meshes.push_back(test::turntable(20));
     s.materials.finalise(false);
     s.particles.add(1, 0, Vec3(2e-3, 0, 0), r, r);
     s.particles.finalise(s.materials);
@@ -294,7 +298,7 @@ TEST_CASE("a turntable's rolling torque does work M W t", "[sim][closed-form]")
     const double r = 1e-3, mu_r = 0.2, g = 9.81, W = 20;
     Simulation s;
     test::one_material(s, 2600, 1e8, 0.3, 0.5, 0.5, mu_r);
-    s.meshes.push_back(table(W));
+    s.meshes.push_back(test::turntable(W));
     s.particles.add(1, 0, Vec3(0, 0, r - 1e-7), r, r);
     s.settings.time_step = 1e-7;
     s.settings.rolling_law = "constant_directional_torque";
@@ -354,20 +358,7 @@ TEST_CASE("the pair spring turns with a rigidly rotating pair", "[sim][closed-fo
     const double fn0 = s.particles.f[0].dot(n0);
     REQUIRE(ft0.norm() > 0);
     // Rigid rotation about z through the centre, w = 1000 rad/s, to pi/2.
-    const Vec3 c = 0.5 * (s.particles.x[0] + s.particles.x[1]);
-    const double w = 1000, hd = 0.5 * (s.particles.x[1] - s.particles.x[0]).norm();
-    const int steps = static_cast<int>(std::lround(0.5 * pi / (w * 1e-7)));
-    const double t0 = s.time();
-    for (int k = 0; k < steps; ++k) {
-        const double t = s.time() + 1e-7 - t0;
-        for (int i = 0; i < 2; ++i) {
-            const Vec3 rel = (i == 0 ? -1 : 1) * hd * Vec3(std::cos(w * t), std::sin(w * t), 0);
-            s.particles.v[i] = Vec3(0, 0, w).cross(rel);
-            s.particles.x[i] = c + rel - 1e-7 * s.particles.v[i];
-            s.particles.omega[i] = Vec3(0, 0, w);
-        }
-        s.step();
-    }
+    turn_pair_rigidly(s);
     const Vec3 n = (s.particles.x[1] - s.particles.x[0]).normalized();
     const Vec3 ft = s.particles.f[0] - s.particles.f[0].dot(n) * n;
     CHECK(s.particles.f[0].dot(n) == Approx(fn0).epsilon(1e-6));
@@ -556,20 +547,7 @@ TEST_CASE("an EPSD rolling spring stays in the tangent plane of a turning pair",
     s.step();
     const double M0 = s.particles.torque[0].norm();
     REQUIRE(M0 > 0);
-    const Vec3 c = 0.5 * (s.particles.x[0] + s.particles.x[1]);
-    const double w = 1000, hd = 0.5 * (s.particles.x[1] - s.particles.x[0]).norm();
-    const int steps = static_cast<int>(std::lround(0.5 * pi / (w * 1e-7)));
-    const double t0 = s.time();
-    for (int k = 0; k < steps; ++k) {
-        const double t = s.time() + 1e-7 - t0;
-        for (int i = 0; i < 2; ++i) {
-            const Vec3 rel = (i == 0 ? -1 : 1) * hd * Vec3(std::cos(w * t), std::sin(w * t), 0);
-            s.particles.v[i] = Vec3(0, 0, w).cross(rel);
-            s.particles.x[i] = c + rel - 1e-7 * s.particles.v[i];
-            s.particles.omega[i] = Vec3(0, 0, w);
-        }
-        s.step();
-    }
+    turn_pair_rigidly(s);
     const Vec3 n = (s.particles.x[1] - s.particles.x[0]).normalized();
     CHECK(std::fabs(s.particles.torque[0].dot(n)) < 1e-6 * M0);
     CHECK(s.particles.torque[0].norm() == Approx(M0).epsilon(1e-3));

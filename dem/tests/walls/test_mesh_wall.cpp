@@ -369,16 +369,7 @@ TEST_CASE("Rolling resistance on a rotating mesh acts on the spin relative to it
         s.materials.set_interaction(0, 0, in);
         s.materials.set_interaction(0, 1, in);
         s.materials.set_interaction(1, 1, in);
-        MeshWall mw;
-        mw.name = "table";
-        mw.material = 1;
-        const double L = 5e-3;
-        mw.vertices0 = {Vec3(-L, -L, 0), Vec3(L, -L, 0), Vec3(L, L, 0), Vec3(-L, L, 0)};
-        mw.triangles = {{0, 1, 2}, {0, 2, 3}};
-        mw.centre0 = Vec3::Zero();
-        mw.angular_velocity = Vec3(0, 0, W);
-        mw.vertices = mw.vertices0;
-        s.meshes.push_back(mw);
+        s.meshes.push_back(test::turntable(W));
         s.particles.add(1, 0, Vec3(0, 0, r - 1e-7), r, r);
         s.particles.omega[0] = Vec3(0, 0, w0);
         s.settings.time_step = 1e-7;
